@@ -1,0 +1,50 @@
+# porebench: DEM-PNM vs DEM-LBM validation and benchmarking harness.
+# Modules and the one-way dependency rule (dem <- dempnm, dem <- lbm, all <- harness) are
+# described in README.md and ../shared/docs/design.md.
+cmake_minimum_required(VERSION 3.25)
+project(porebench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+option(POREBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POREBENCH_NATIVE "Optimise for the build machine (-march=native)" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(CHOLMOD REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(toml11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(porebench_options INTERFACE)
+target_compile_options(porebench_options INTERFACE -Wall -Wextra -Wpedantic)
+if(POREBENCH_NATIVE AND NOT POREBENCH_SANITIZE)
+  target_compile_options(porebench_options INTERFACE -march=native)
+endif()
+if(POREBENCH_SANITIZE)
+  target_compile_options(porebench_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                     -fno-sanitize-recover=undefined)
+  target_link_options(porebench_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE POREBENCH_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT POREBENCH_GIT_SHA)
+  set(POREBENCH_GIT_SHA "unknown")
+endif()
+
+enable_testing()
+add_subdirectory(dem)
+add_subdirectory(dempnm)
+add_subdirectory(lbm)
+add_subdirectory(harness)
+add_subdirectory(tests)
+add_subdirectory(bench)

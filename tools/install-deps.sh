@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages porebench needs that are not yet installed (run as root).
+set -euo pipefail
+packages=(cmake ninja-build g++ git libeigen3-dev libcgal-dev libsuitesparse-dev libhdf5-dev libgtest-dev
+          libbenchmark-dev libtoml11-dev libcli11-dev libfmt-dev python3 python3-matplotlib python3-h5py
+          python3-numpy clang-format)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}" >&2
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "error: missing packages and not root; run as root or: sudo apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
