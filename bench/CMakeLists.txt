@@ -1,6 +1,9 @@
 # porebench_bench: every Google Benchmark of the project in one executable, so ratios
 # (roofline fraction against BM_StreamCopy, rebuild vs resolve) are measured in one run.
+# Each module contributes bench/<module>_bench.cpp.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(porebench_bench ${bench_sources})
-target_link_libraries(porebench_bench PRIVATE porebench_dem porebench_pnm porebench_lbm porebench_options
-                                              benchmark::benchmark_main OpenMP::OpenMP_CXX)
+if(bench_sources)
+  add_executable(porebench_bench ${bench_sources})
+  target_link_libraries(porebench_bench PRIVATE porebench_dem porebench_pnm porebench_lbm porebench_options
+                                                benchmark::benchmark_main OpenMP::OpenMP_CXX)
+endif()
