@@ -1,3 +1,10 @@
-# placeholder until the module lands
-add_library(porebench_dem INTERFACE)
-target_include_directories(porebench_dem INTERFACE ${PROJECT_SOURCE_DIR})
+# porebench_dem: the shared DEM engine (Simulation), packings (PackingGenerator, PackingIo) and
+# the shared contracts (Vec3, Packing, Scene, FluidModel). Uses no other project module.
+add_library(porebench_dem STATIC
+  Scene.cpp
+  TimeStep.cpp
+  PackingIo.cpp
+)
+target_include_directories(porebench_dem PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(porebench_dem PUBLIC OpenMP::OpenMP_CXX PRIVATE porebench_options)
+target_compile_options(porebench_dem PRIVATE $<$<CONFIG:Release>:-O3>)

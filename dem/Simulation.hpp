@@ -1,0 +1,118 @@
+// Simulation: the DEM engine. Owns the particles of one dem::Scene, builds exactly the effects
+// the scene lists (Scene::effects), and advances them with velocity-Verlet.
+//
+// Design (see dem/Simulation.cpp for the kernels):
+// - Particle index i everywhere in this API is the particle's index in Scene::particles and
+//   stays the same for the whole run (internal storage may be reordered for cache locality;
+//   the accessors always present scene order).
+// - Forces: Hertz-Mindlin normal and tangential contact with restitution damping, Coulomb
+//   sliding, rolling resistance, van der Waals (paper Eq. 3), gravity, plane walls, periodic
+//   boundaries, a per-particle external force/torque written by a FluidModel (or by the caller).
+//   The pair force is one kernel instantiated for the listed effects only; dispatch happens once
+//   per step, outside the pair loop.
+// - Coupling (paper Fig. 2, explicit sequential): if a FluidModel is set, step() calls
+//   FluidModel::exchange() every round(fluidTimeStep / timeStep) DEM steps (at least 1); the
+//   external force/torque it writes is held constant in between.
+// - Instability: step() throws dem::InstabilityError (NaN/inf state, overlap above
+//   SimulationOptions::maxOverlapFraction of the smaller radius).
+// Lifetime: spans returned by the accessors stay valid until the next non-const call.
+#pragma once
+
+#include "dem/FluidModel.hpp"
+#include "dem/InstabilityError.hpp"
+#include "dem/Packing.hpp"
+#include "dem/Scene.hpp"
+#include "dem/TimeStep.hpp"
+#include "dem/Vec3.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dem {
+
+// Numerical settings that are not physics (the Scene holds the physics).
+struct SimulationOptions {
+  // Verlet skin as a fraction of the largest radius: the neighbour list is rebuilt only when a
+  // particle has moved more than half the skin since the last build.
+  double skinFraction = 0.1;
+  // Overlap (delta_n / min(R_i, R_j)) beyond which the run is declared unstable.
+  double maxOverlapFraction = 0.05;
+  // OpenMP threads for the force loop; 0 = the OpenMP default (OMP_NUM_THREADS).
+  int threads = 0;
+  // Reorder particles along a Morton curve every this many neighbour-list rebuilds (0 = never).
+  int sortEveryRebuilds = 20;
+};
+
+class Simulation {
+public:
+  // Validates what the engine itself needs (throws std::invalid_argument naming the problem):
+  // at least one material, material indices in range, positive radii and densities, a time step
+  // (run.timeStep or run.rayleighFraction), sliding/rolling friction or van der Waals only
+  // together with hertz_mindlin, a positive box extent along periodic axes.
+  explicit Simulation(const Scene& scene, const SimulationOptions& options = {});
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // One DEM step of timeStep() seconds (fluid exchange first when one is due).
+  void step();
+  // Advances by `seconds` (rounded to a whole number of steps, at least one). If outputInterval
+  // > 0 and onOutput is set, onOutput(*this) is called every outputInterval of simulated time
+  // (rounded to whole steps) and once at the end; with outputInterval <= 0 only at the end.
+  void runFor(double seconds, const std::function<void(const Simulation&)>& onOutput = {},
+              double outputInterval = 0.0);
+  // runFor(scene.run.duration, onOutput, scene.run.outputInterval).
+  void run(const std::function<void(const Simulation&)>& onOutput = {});
+
+  double time() const;     // s
+  double timeStep() const; // s
+  std::size_t stepCount() const;
+  std::size_t size() const; // number of particles
+
+  // Particle state in scene order (SI).
+  std::span<const Vec3> positions() const;         // m, wrapped into the box along periodic axes
+  std::span<const Vec3> velocities() const;        // m/s
+  std::span<const Vec3> angularVelocities() const; // rad/s
+  std::span<const double> radii() const;           // m
+  std::span<const double> masses() const;          // kg
+  std::span<const Vec3> forces() const;   // N, total force of the last evaluation (incl. gravity, external)
+  std::span<const Vec3> torques() const;  // N m, total torque of the last evaluation
+  std::span<const int> materials() const; // index into Scene::materials
+  ParticleStateView stateView() const;    // what a FluidModel sees
+  Packing packing() const;                // current centres and radii with the domain box
+
+  // Per-particle external force (N) and torque (N m) in scene order. A FluidModel overwrites them
+  // at each exchange; without one the caller may write them and they act until changed.
+  std::span<Vec3> externalForce();
+  std::span<Vec3> externalTorque();
+
+  // Takes ownership. Pass nullptr to remove. Resets the sub-cycle counter (the next step()
+  // exchanges first).
+  void setFluidModel(std::unique_ptr<FluidModel> model);
+  const FluidModel* fluidModel() const;
+
+  // Active effects, as Scene::effects::names().
+  std::vector<std::string> activeEffects() const;
+  // Accumulated wall time (s) per phase: "neighbour_search", "contact" (all listed pair effects,
+  // fused in one kernel), "walls", "integration" (incl. gravity and external force), and when a
+  // fluid model is set "fluid" plus "fluid:<component>" from FluidModel::componentWallSeconds().
+  std::vector<std::pair<std::string, double>> effectWallSeconds() const;
+
+  double kineticEnergy() const;      // J, translational + rotational
+  std::size_t contactCount() const;  // touching particle pairs + particle-wall contacts (last evaluation)
+  double maxOverlapFraction() const; // largest delta_n / min(R) over contacts (last evaluation)
+  std::size_t neighbourListBuilds() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace dem
