@@ -1,0 +1,55 @@
+// lbm/Permeability: the fixed-bed permeability of a sphere packing computed with the in-house
+// D3Q19 lattice Boltzmann solver. This is the function `porebench permeability --fluid lbm`
+// calls. Input and output are SI (dem/Packing.hpp); lattice units stay inside lbm/.
+//
+// What it does: maps the spheres onto a lattice of `resolution` cells per mean diameter, drives
+// the flow (periodic flow axis: a uniform Guo body force on the fluid nodes, which is the same
+// flow as a mean pressure gradient -dp/dx = g; otherwise a pressure inlet and outlet on the two
+// faces normal to the axis and no-slip walls on the other non-periodic faces), runs to a steady
+// state and returns Darcy's k = mu U_s / |grad p|, with U_s the superficial velocity.
+#pragma once
+
+#include "dem/Packing.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace lbm {
+
+// Collision operator. TRT (Ginzburg) is the default: with a fixed magic parameter the steady
+// solution, hence the permeability, does not depend on tau. BGK is kept for comparison.
+enum class Collision { Trt, Bgk };
+// Particle boundary law. Ladd 1994 half-way moving bounce-back, or Bouzidi, Firdaouss and
+// Lallemand 2001 interpolated bounce-back (Ladd fallback where the second fluid node is missing).
+enum class BoundaryLaw { Ladd, Bouzidi };
+enum class Precision { Double, Float };
+
+struct LbmOptions {
+  double resolution = 16.0; // cells per mean sphere diameter, > 2
+  Collision collision = Collision::Trt;
+  BoundaryLaw boundaryLaw = BoundaryLaw::Bouzidi;
+  Precision precision = Precision::Double;
+  double tau = 1.0;          // relaxation time (lu): nu = (tau - 1/2)/3; BGK and TRT need tau in (0.5, 5]
+  double magic = 3.0 / 16.0; // TRT magic parameter Lambda (3/16: mid-link-exact bounce-back)
+  double tolerance = 1e-6;   // steady state: relative change of U_s over one check interval
+  int checkInterval = 100;   // steps between convergence checks
+  int maxSteps = 200000;     // error if not converged by then
+  double reynolds = 0.01;    // target Re = U_s d / nu used to size the driving (Stokes regime)
+  int threads = 0;           // OpenMP threads, 0 = the OpenMP default
+};
+
+// Throws std::invalid_argument naming the option and the allowed range on bad input, and
+// std::runtime_error with step, cell and a suggested fix if the run diverges or does not converge.
+dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& problem,
+                                            const LbmOptions& options);
+
+// Name <-> enum, for command lines and scene files ("trt"|"bgk", "ladd"|"bouzidi",
+// "double"|"float"). Unknown names throw std::invalid_argument listing the allowed names.
+Collision collisionFromName(std::string_view name);
+BoundaryLaw boundaryLawFromName(std::string_view name);
+Precision precisionFromName(std::string_view name);
+std::string toString(Collision c);
+std::string toString(BoundaryLaw b);
+std::string toString(Precision p);
+
+} // namespace lbm
