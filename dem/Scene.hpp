@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,29 @@ struct RunControl {
   double outputInterval = 0.0; // s between samples (0: only the final state)
 };
 
+// Fluid model settings (added by the harness). The scene reader validates the [fluid] table and
+// the model's own table ([pnm], [lbm]) against harness/FluidRegistry and stores the result here;
+// absent (Scene::fluid == nullopt) means model = "none": no fluid model is built.
+struct FluidSettings {
+  std::string model; // a name registered in harness/FluidRegistry, e.g. "pnm", "lbm"
+  double viscosity = 0.0; // Pa s
+  double density = 0.0; // kg/m^3
+  std::map<std::string, double> parameters; // the model table's numbers, SI, validated
+  std::map<std::string, std::string> options; // the model table's strings, validated
+};
+
+// Gravity deposition (added by the harness): the reader inserts particles loosely, and the
+// harness runs the DEM for `duration` before the [run] stage starts (samples are not recorded).
+struct SettlingStage {
+  double duration = 0.0; // s of simulated time
+};
+
+// What `porebench run` writes besides summary.json (added by the harness).
+struct OutputControl {
+  bool hdf5 = true; // result.h5 + result.xdmf, particles at every output sample
+  bool csv = true; // particles.csv, final state
+};
+
 struct Scene {
   std::string sourcePath; // the TOML file, for messages and provenance
   std::string sourceText; // the TOML text, stored in result.h5
@@ -87,6 +111,10 @@ struct Scene {
   std::vector<PlaneWall> walls;
   Effects effects;
   RunControl run;
+  // Added by the harness (see the structs above).
+  std::optional<FluidSettings> fluid;
+  std::optional<SettlingStage> settling;
+  OutputControl output;
 };
 
 } // namespace dem
