@@ -4,6 +4,7 @@ add_library(porebench_dem STATIC
   Scene.cpp
   TimeStep.cpp
   PackingIo.cpp
+  PackingGenerator.cpp
 )
 target_include_directories(porebench_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(porebench_dem PUBLIC OpenMP::OpenMP_CXX PRIVATE porebench_options)
