@@ -1,3 +1,7 @@
-# placeholder until the module lands
-add_library(porebench_pnm INTERFACE)
-target_include_directories(porebench_pnm INTERFACE ${PROJECT_SOURCE_DIR})
+# porebench_pnm: the DEM-PNM pore network (tessellation, geometry, conductance laws, CHOLMOD
+# pressure solve, particle forces, flux control, dem::FluidModel). Uses only dem/.
+add_library(porebench_pnm STATIC Tessellation.cpp PoreGeometry.cpp Conductance.cpp PressureSolver.cpp FlowNetwork.cpp
+                                 Permeability.cpp)
+target_include_directories(porebench_pnm PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(porebench_pnm PUBLIC porebench_dem PRIVATE CGAL::CGAL CHOLMOD::CHOLMOD Eigen3::Eigen
+                                                                 OpenMP::OpenMP_CXX porebench_options)

@@ -1,0 +1,463 @@
+// FlowNetwork.cpp: assembly, solution and force distribution of the pore network (design in
+// FlowNetwork.hpp).
+#include "dempnm/FlowNetwork.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace dempnm {
+namespace {
+
+using dem::Vec3;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+// Flow rate through one throat for pressure difference dp: the positive root of
+// b q^2 + q / g = |dp| (paper Eq. 5 with U = q / A_f), written without cancellation.
+inline double fluxForDrop(double dp, double invG, double b) {
+  return 2.0 * dp / (invG + std::sqrt(invG * invG + 4.0 * b * std::abs(dp)));
+}
+inline double throatTangent(double dp, double invG, double b) {
+  return 1.0 / std::sqrt(invG * invG + 4.0 * b * std::abs(dp));
+}
+
+} // namespace
+
+FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptions& options)
+    : problem_(problem), options_(options) {
+  if (problem.axis < 0 || problem.axis > 2)
+    throw std::invalid_argument("pnm: flow axis must be 0 (x), 1 (y) or 2 (z), got " +
+                                std::to_string(problem.axis));
+  if (!(problem.viscosity > 0.0))
+    throw std::invalid_argument("pnm: viscosity must be > 0 Pa s, got " + std::to_string(problem.viscosity));
+  if (options.inertial && !(problem.density > 0.0))
+    throw std::invalid_argument("pnm: the inertial throat term needs a fluid density > 0 kg/m^3");
+  if (!(options.minThroatLengthFactor > 0.0))
+    throw std::invalid_argument("pnm: minThroatLengthFactor must be > 0");
+  law_ = &conductanceLaw(options.conductance);
+
+  auto t0 = Clock::now();
+  tess_ = tessellate(problem.packing, faceKinds(problem.packing.periodic, problem.axis),
+                     options.wallRadiusFactor, options.ghostMarginDiameters);
+  addSeconds("tessellation", secondsSince(t0));
+
+  t0 = Clock::now();
+  const Vec3 size = problem.packing.box.size();
+  axisLength_ = size[problem.axis];
+  crossSection_ = problem.packing.box.volume() / axisLength_;
+  const double meanR = std::accumulate(problem.packing.radius.begin(), problem.packing.radius.end(), 0.0) /
+                       static_cast<double>(problem.packing.size());
+  geom_ = computeGeometry(tess_, problem.packing.box, meanR, options.minThroatLengthFactor);
+  solidVolume_ = solidVolume(problem.packing, tess_);
+  refreshLaws();
+  addSeconds("geometry", secondsSince(t0));
+
+  t0 = Clock::now();
+  classifyAndPattern();
+  factorizeViscous();
+  addSeconds("factorisation", secondsSince(t0));
+}
+
+void FlowNetwork::addSeconds(const std::string& name, double s) {
+  for (auto& [n, v] : seconds_)
+    if (n == name) {
+      v += s;
+      return;
+    }
+  seconds_.emplace_back(name, s);
+}
+
+void FlowNetwork::refreshLaws() {
+  laws_ = throatLaws(geom_, *law_, problem_.viscosity);
+}
+
+double FlowNetwork::jumpSign(std::size_t t) const {
+  return problem_.packing.periodic[problem_.axis] ? tess_.throats[t].shift[problem_.axis] : 0.0;
+}
+
+double FlowNetwork::throatDrop(std::size_t t) const {
+  const Throat& th = tess_.throats[t];
+  return pressure_[th.pore[0]] - pressure_[th.pore[1]] + jumpSign(t) * pressureDrop_;
+}
+
+void FlowNetwork::classifyAndPattern() {
+  const std::size_t np = tess_.pores.size();
+  role_.assign(np, PoreRole::Free);
+  for (std::size_t i = 0; i < np; ++i)
+    for (int s : tess_.pores[i].site) {
+      const int f = tess_.sites[s].face;
+      if (f < 0)
+        continue;
+      if (tess_.faceKind[f] == FaceKind::Inlet)
+        role_[i] = PoreRole::Inlet;
+      if (tess_.faceKind[f] == FaceKind::Outlet)
+        role_[i] = PoreRole::Outlet;
+    }
+  // Components over open throats.
+  std::vector<int> parent(np);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
+    if (!(laws_[t].conductance > 0.0))
+      continue;
+    const int a = findRoot(parent, tess_.throats[t].pore[0]);
+    const int b = findRoot(parent, tess_.throats[t].pore[1]);
+    if (a != b)
+      parent[a] = b;
+  }
+  std::vector<char> keep(np, 0);
+  bool anyDirichlet = false;
+  for (std::size_t i = 0; i < np; ++i)
+    if (role_[i] == PoreRole::Inlet || role_[i] == PoreRole::Outlet) {
+      keep[findRoot(parent, static_cast<int>(i))] = 1;
+      anyDirichlet = true;
+    }
+  if (!anyDirichlet) {
+    // Periodic flow axis: keep the largest component and pin one of its pores at p = 0.
+    std::vector<int> count(np, 0);
+    int best = -1;
+    for (std::size_t i = 0; i < np; ++i) {
+      const int r = findRoot(parent, static_cast<int>(i));
+      if (++count[r] > (best < 0 ? 0 : count[best]))
+        best = r;
+    }
+    if (best < 0)
+      throw std::runtime_error("pnm: the tessellation has no pores");
+    keep[best] = 1;
+    for (std::size_t i = 0; i < np; ++i)
+      if (findRoot(parent, static_cast<int>(i)) == best) {
+        role_[i] = PoreRole::Reference;
+        break;
+      }
+  }
+  isolatedPores_ = 0;
+  isolatedComponent_.assign(np, -1);
+  unknown_.assign(np, -1);
+  freeIndex_.clear();
+  for (std::size_t i = 0; i < np; ++i) {
+    if (!keep[findRoot(parent, static_cast<int>(i))]) {
+      role_[i] = PoreRole::Isolated;
+      isolatedComponent_[i] = findRoot(parent, static_cast<int>(i));
+      ++isolatedPores_;
+    } else if (role_[i] == PoreRole::Free) {
+      unknown_[i] = static_cast<int>(freeIndex_.size());
+      freeIndex_.push_back(static_cast<int>(i));
+    }
+  }
+  // Pattern: one pair per distinct couple of unknowns joined by at least one throat.
+  pairOf_.assign(tess_.throats.size(), -1);
+  pairs_.clear();
+  std::unordered_map<std::uint64_t, int> index;
+  index.reserve(tess_.throats.size());
+  for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
+    const int ua = unknown_[tess_.throats[t].pore[0]];
+    const int ub = unknown_[tess_.throats[t].pore[1]];
+    if (ua < 0 || ub < 0 || ua == ub)
+      continue;
+    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(ua, ub)) << 32) | std::max(ua, ub);
+    auto [it, inserted] = index.emplace(key, static_cast<int>(pairs_.size()));
+    if (inserted)
+      pairs_.emplace_back(ua, ub);
+    pairOf_[t] = it->second;
+  }
+  solver_.setPattern(static_cast<int>(freeIndex_.size()), pairs_);
+  pressure_.assign(np, 0.0);
+  flux_.assign(tess_.throats.size(), 0.0);
+}
+
+void FlowNetwork::factorizeViscous() {
+  std::vector<double> w(pairs_.size(), 0.0), diag(freeIndex_.size(), 0.0);
+  for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
+    const double g = laws_[t].conductance;
+    if (pairOf_[t] >= 0) {
+      w[pairOf_[t]] += g;
+      continue;
+    }
+    // A throat from an unknown to a fixed pressure adds to the diagonal.
+    const int ua = unknown_[tess_.throats[t].pore[0]];
+    const int ub = unknown_[tess_.throats[t].pore[1]];
+    if (ua >= 0 && ub < 0)
+      diag[ua] += g;
+    if (ub >= 0 && ua < 0)
+      diag[ub] += g;
+  }
+  solver_.factorize(w, diag);
+  viscousFactorized_ = true;
+}
+
+void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
+  if (centres.size() != problem_.packing.size())
+    throw std::invalid_argument("pnm: updatePositions got " + std::to_string(centres.size()) +
+                                " centres for " + std::to_string(problem_.packing.size()) + " particles");
+  auto t0 = Clock::now();
+  for (Site& s : tess_.sites)
+    if (s.particle >= 0)
+      s.position += centres[s.particle] - problem_.packing.centre[s.particle];
+  problem_.packing.centre.assign(centres.begin(), centres.end());
+  geom_ = computeGeometry(tess_, problem_.packing.box, geom_.meanRadius, options_.minThroatLengthFactor);
+  solidVolume_ = solidVolume(problem_.packing, tess_);
+  refreshLaws();
+  addSeconds("geometry", secondsSince(t0));
+  t0 = Clock::now();
+  factorizeViscous();
+  addSeconds("factorisation", secondsSince(t0));
+}
+
+void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeRate) {
+  if (!std::isfinite(pressureDrop))
+    throw std::invalid_argument("pnm: the pressure drop must be finite");
+  if (!poreVolumeRate.empty() && poreVolumeRate.size() != tess_.pores.size())
+    throw std::invalid_argument("pnm: poreVolumeRate needs one value per pore");
+  const auto t0 = Clock::now();
+  pressureDrop_ = pressureDrop;
+  const std::size_t np = tess_.pores.size(), nt = tess_.throats.size(), nu = freeIndex_.size();
+  for (std::size_t i = 0; i < np; ++i)
+    pressure_[i] = role_[i] == PoreRole::Inlet ? pressureDrop : 0.0;
+
+  // Viscous solve: sum_j g (p_i - p_j) = -dV_i/dt - sum_j g s_ij dP (+ g p_j for fixed j).
+  std::vector<double> rhs(nu, 0.0), x;
+  for (std::size_t u = 0; u < nu; ++u)
+    rhs[u] = poreVolumeRate.empty() ? 0.0 : -poreVolumeRate[freeIndex_[u]];
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Throat& th = tess_.throats[t];
+    const int ua = unknown_[th.pore[0]], ub = unknown_[th.pore[1]];
+    if (ua == ub)
+      continue;
+    const double g = laws_[t].conductance;
+    const double jump = g * jumpSign(t) * pressureDrop;
+    if (ua >= 0)
+      rhs[ua] += (ub < 0 ? g * pressure_[th.pore[1]] : 0.0) - jump;
+    if (ub >= 0)
+      rhs[ub] += (ua < 0 ? g * pressure_[th.pore[0]] : 0.0) + jump;
+  }
+  if (!viscousFactorized_)
+    factorizeViscous();
+  solver_.solve(rhs, x);
+  for (std::size_t u = 0; u < nu; ++u)
+    pressure_[freeIndex_[u]] = x[u];
+
+  // Fluxes, residual and flow rate for the current pressures.
+  std::vector<double> invG(nt), bq(nt, 0.0), residual(nu);
+  for (std::size_t t = 0; t < nt; ++t) {
+    invG[t] = laws_[t].conductance > 0.0 ? 1.0 / laws_[t].conductance : INFINITY;
+    if (options_.inertial && laws_[t].inertialDiameter > 0.0 && geom_.throats[t].fluidArea > 0.0) {
+      const double af = geom_.throats[t].fluidArea;
+      bq[t] = problem_.density * geom_.throats[t].length / (2.0 * laws_[t].inertialDiameter * af * af);
+    }
+  }
+  const bool periodicAxis = problem_.packing.periodic[problem_.axis];
+  auto evaluate = [&]() {
+    std::fill(residual.begin(), residual.end(), 0.0);
+    for (std::size_t u = 0; u < nu; ++u)
+      residual[u] = poreVolumeRate.empty() ? 0.0 : poreVolumeRate[freeIndex_[u]];
+    double qIn = 0.0, qOut = 0.0;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const Throat& th = tess_.throats[t];
+      const double q = std::isinf(invG[t]) ? 0.0 : fluxForDrop(throatDrop(t), invG[t], bq[t]);
+      flux_[t] = q;
+      const int ua = unknown_[th.pore[0]], ub = unknown_[th.pore[1]];
+      if (th.pore[0] != th.pore[1]) {
+        if (ua >= 0)
+          residual[ua] += q;
+        if (ub >= 0)
+          residual[ub] -= q;
+      }
+      if (periodicAxis) {
+        qIn += q * jumpSign(t);
+        continue;
+      }
+      const PoreRole ra = role_[th.pore[0]], rb = role_[th.pore[1]];
+      if ((ra == PoreRole::Inlet) != (rb == PoreRole::Inlet))
+        qIn += ra == PoreRole::Inlet ? q : -q;
+      if ((ra == PoreRole::Outlet) != (rb == PoreRole::Outlet))
+        qOut += rb == PoreRole::Outlet ? q : -q;
+    }
+    flowRate_ = qIn;
+    flowRateOut_ = periodicAxis ? qIn : qOut;
+    double rmax = 0.0;
+    for (double r : residual)
+      rmax = std::max(rmax, std::abs(r));
+    return rmax;
+  };
+  double rmax = evaluate();
+  newtonIterations_ = 0;
+  if (options_.inertial) {
+    // Newton on the pore mass balances with the tangent conductances; backtracking on max |R|.
+    std::vector<double> w(pairs_.size()), diag(nu), delta, saved(np);
+    while (rmax > options_.nonlinearTolerance * std::abs(flowRate_) &&
+           newtonIterations_ < options_.maxNonlinearIterations) {
+      std::fill(w.begin(), w.end(), 0.0);
+      std::fill(diag.begin(), diag.end(), 0.0);
+      for (std::size_t t = 0; t < nt; ++t) {
+        if (std::isinf(invG[t]))
+          continue;
+        const double gt = throatTangent(throatDrop(t), invG[t], bq[t]);
+        const Throat& th = tess_.throats[t];
+        const int ua = unknown_[th.pore[0]], ub = unknown_[th.pore[1]];
+        if (pairOf_[t] >= 0)
+          w[pairOf_[t]] += gt;
+        else if (ua >= 0 && ub < 0)
+          diag[ua] += gt;
+        else if (ub >= 0 && ua < 0)
+          diag[ub] += gt;
+      }
+      solver_.factorize(w, diag);
+      viscousFactorized_ = false;
+      std::vector<double> negR(nu);
+      for (std::size_t u = 0; u < nu; ++u)
+        negR[u] = -residual[u];
+      solver_.solve(negR, delta);
+      saved = pressure_;
+      double step = 1.0, rnew = rmax;
+      for (int ls = 0; ls < 30; ++ls) {
+        for (std::size_t u = 0; u < nu; ++u)
+          pressure_[freeIndex_[u]] = saved[freeIndex_[u]] + step * delta[u];
+        rnew = evaluate();
+        if (rnew < rmax || ls == 29)
+          break;
+        step *= 0.5;
+      }
+      rmax = rnew;
+      ++newtonIterations_;
+    }
+    if (rmax > options_.nonlinearTolerance * std::abs(flowRate_))
+      throw std::runtime_error("pnm: the inertial throat law did not converge in " +
+                               std::to_string(newtonIterations_) + " Newton iterations (max mass residual " +
+                               std::to_string(rmax / std::abs(flowRate_)) +
+                               " of Q); lower the pressure drop "
+                               "or raise PnmOptions::maxNonlinearIterations");
+  }
+  massResidual_ = flowRate_ != 0.0 ? rmax / std::abs(flowRate_) : rmax;
+
+  // Pressures of isolated pores (no flow through them): the mean of their open neighbours, so the
+  // force on their facets is defined.
+  if (isolatedPores_ > 0) {
+    std::unordered_map<int, std::pair<double, int>> acc;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const Throat& th = tess_.throats[t];
+      for (int side = 0; side < 2; ++side) {
+        const int a = th.pore[side], b = th.pore[1 - side];
+        if (role_[a] == PoreRole::Isolated && role_[b] != PoreRole::Isolated) {
+          auto& e = acc[isolatedComponent_[a]];
+          e.first += pressure_[b];
+          ++e.second;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < np; ++i)
+      if (role_[i] == PoreRole::Isolated) {
+        auto it = acc.find(isolatedComponent_[i]);
+        pressure_[i] = it != acc.end() ? it->second.first / it->second.second : 0.0;
+      }
+  }
+  addSeconds("solve", secondsSince(t0));
+}
+
+void FlowNetwork::computeForces() {
+  const auto t0 = Clock::now();
+  particleForce_.assign(problem_.packing.size(), Vec3{});
+  wallForce_.fill(Vec3{});
+  lostForce_ = Vec3{};
+  for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
+    const Throat& th = tess_.throats[t];
+    const ThroatGeometry& tg = geom_.throats[t];
+    const double dp = throatDrop(t);
+    // Paper Eq. 6 (solid part A_s dP n) and Eq. 7 (fluid part A_f dP n, the viscous drag).
+    const Vec3 fp = tg.normal * ((tg.totalArea - tg.fluidArea) * dp);
+    const Vec3 fv = tg.normal * (tg.fluidArea * dp);
+    double sShare = 0.0, pShare = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const Site& s = tess_.sites[th.site[k]];
+      const Vec3 f = fp * tg.solidShare[k] + fv * tg.perimeterShare[k];
+      sShare += tg.solidShare[k];
+      pShare += tg.perimeterShare[k];
+      if (s.particle >= 0)
+        particleForce_[s.particle] += f;
+      else
+        wallForce_[s.face] += f;
+    }
+    if (sShare == 0.0)
+      lostForce_ += fp;
+    if (pShare == 0.0)
+      lostForce_ += fv;
+  }
+  // Pressure on the wall faces bounding each pore.
+  for (const PoreCap& cap : geom_.caps)
+    if (tess_.faceKind[cap.face] == FaceKind::Wall)
+      wallForce_[cap.face] -= tess_.faceNormal[cap.face] * (pressure_[cap.pore] * cap.area);
+  addSeconds("forces", secondsSince(t0));
+}
+
+double FlowNetwork::forceBalanceRelativeError() const {
+  Vec3 total;
+  for (const Vec3& f : particleForce_)
+    total += f;
+  for (const Vec3& f : wallForce_)
+    total += f;
+  Vec3 expected;
+  expected[problem_.axis] = pressureDrop_ * crossSection_;
+  return norm(total - expected) / std::abs(pressureDrop_ * crossSection_);
+}
+
+double FlowNetwork::permeability() const {
+  return problem_.viscosity * (flowRate_ / crossSection_) / (pressureDrop_ / axisLength_);
+}
+
+double FlowNetwork::porosity() const {
+  return 1.0 - solidVolume_ / problem_.packing.box.volume();
+}
+
+dem::PermeabilityResult FlowNetwork::result() const {
+  dem::PermeabilityResult r;
+  r.permeability_m2 = permeability();
+  r.k_over_d2 = r.permeability_m2 / (meanDiameter() * meanDiameter());
+  r.porosity = porosity();
+  r.pressure_drop_pa = pressureDrop_;
+  r.flow_rate_m3_s = flowRate_;
+  r.force_balance_rel_error = forceBalanceRelativeError();
+  double wall = 0.0;
+  for (const auto& [n, s] : seconds_)
+    wall += s;
+  r.wall_s = wall;
+  r.component_wall_s = seconds_;
+  double voidSum = 0.0;
+  for (const PoreGeometry& p : geom_.pores)
+    voidSum += p.voidVolume;
+  r.diagnostics = {
+      {"pores", static_cast<double>(tess_.pores.size())},
+      {"throats", static_cast<double>(tess_.throats.size())},
+      {"free_pores", static_cast<double>(freeIndex_.size())},
+      {"ghost_sites", static_cast<double>(tess_.ghostSites)},
+      {"hidden_particles", static_cast<double>(tess_.hiddenParticles)},
+      {"excluded_cells", static_cast<double>(tess_.excludedCells)},
+      {"unmatched_facets", static_cast<double>(tess_.unmatchedFacets)},
+      {"isolated_pores", static_cast<double>(isolatedPores_)},
+      {"clamped_throats", static_cast<double>(geom_.clampedThroats)},
+      {"clamped_pores", static_cast<double>(geom_.clampedPores)},
+      {"degenerate_centres", static_cast<double>(geom_.degenerateCentres)},
+      {"newton_iterations", static_cast<double>(newtonIterations_)},
+      {"mass_residual_rel", massResidual_},
+      {"inlet_outlet_flow_mismatch_rel",
+       flowRate_ != 0.0 ? std::abs(flowRate_ - flowRateOut_) / std::abs(flowRate_) : 0.0},
+      {"porosity_from_pores", voidSum / problem_.packing.box.volume()},
+      {"factor_nonzeros", static_cast<double>(solver_.factorNonzeros())},
+      {"lost_force_rel", norm(lostForce_) / std::abs(pressureDrop_ * crossSection_)},
+  };
+  return r;
+}
+
+} // namespace dempnm

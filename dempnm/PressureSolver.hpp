@@ -1,0 +1,39 @@
+// PressureSolver: the symmetric positive definite pore-pressure system, solved with CHOLMOD.
+//
+// The pattern (unknown pores and the pairs of them joined by throats) is set once: the lower
+// triangle is laid out in compressed columns and cholmod_analyze orders and analyses it once.
+// factorize() takes new throat conductances on the same pattern (numeric factorisation only,
+// reusing the symbolic one while the tessellation's topology is unchanged); solve() reuses the
+// CHOLMOD workspaces, so a re-solve is two triangular solves. Owns its CHOLMOD state (not copyable).
+#pragma once
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace dempnm {
+
+class PressureSolver {
+public:
+  PressureSolver();
+  ~PressureSolver();
+  PressureSolver(const PressureSolver&) = delete;
+  PressureSolver& operator=(const PressureSolver&) = delete;
+
+  // n unknowns; `pairs` lists (i, j), i != j, each at most once. Runs cholmod_analyze.
+  void setPattern(int n, const std::vector<std::pair<int, int>>& pairs);
+  // Matrix A = sum over pairs k of w_k (e_i - e_j)(e_i - e_j)^T + diag(extraDiagonal).
+  // Throws std::runtime_error if A is not positive definite.
+  void factorize(const std::vector<double>& pairWeight, const std::vector<double>& extraDiagonal);
+  void solve(const std::vector<double>& rhs, std::vector<double>& x);
+
+  int size() const { return n_; }
+  long factorNonzeros() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int n_ = 0;
+};
+
+} // namespace dempnm
