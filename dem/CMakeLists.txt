@@ -5,6 +5,7 @@ add_library(porebench_dem STATIC
   TimeStep.cpp
   PackingIo.cpp
   PackingGenerator.cpp
+  Simulation.cpp
 )
 target_include_directories(porebench_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(porebench_dem PUBLIC OpenMP::OpenMP_CXX PRIVATE porebench_options)

@@ -42,7 +42,8 @@ struct SimulationOptions {
   double skinFraction = 0.1;
   // Overlap (delta_n / min(R_i, R_j)) beyond which the run is declared unstable.
   double maxOverlapFraction = 0.05;
-  // OpenMP threads for the force loop; 0 = the OpenMP default (OMP_NUM_THREADS).
+  // OpenMP threads for the force loop; 0 = the OpenMP default (OMP_NUM_THREADS). Capped at one
+  // thread per 1000 particles (smaller systems run on one thread).
   int threads = 0;
   // Reorder particles along a Morton curve every this many neighbour-list rebuilds (0 = never).
   int sortEveryRebuilds = 20;
@@ -105,7 +106,10 @@ public:
   // fluid model is set "fluid" plus "fluid:<component>" from FluidModel::componentWallSeconds().
   std::vector<std::pair<std::string, double>> effectWallSeconds() const;
 
-  double kineticEnergy() const;      // J, translational + rotational
+  double kineticEnergy() const; // J, translational + rotational
+  // J, Hertz normal elastic energy stored in the current particle-particle and particle-wall
+  // contacts, (8/15) E* sqrt(R*) delta^{5/2} each (tangential springs and van der Waals excluded).
+  double elasticEnergy() const;
   std::size_t contactCount() const;  // touching particle pairs + particle-wall contacts (last evaluation)
   double maxOverlapFraction() const; // largest delta_n / min(R) over contacts (last evaluation)
   std::size_t neighbourListBuilds() const;
