@@ -1,0 +1,94 @@
+// Mapping: the lattice geometry. Which cells are fluid, wall, open boundary or covered by which
+// particle, and the compact list of bounce-back links built from it.
+//
+// Cell owner codes: Fluid (-1), Wall (-2, static no-slip layer), Open (-3, inlet/outlet plane
+// overwritten each step), or a particle index >= 0. A node is covered by a sphere when its
+// centre lies strictly inside it (|x - X| < a); touching spheres may share no node.
+//
+// Links are built at mapping time, never tested per cell in the stream kernel: a link joins a
+// fluid node x_f to a solid node x_s = x_f + c_i. It stores the fraction q in (0, 1] of the link
+// that lies in fluid (the wall crossing x_w = x_f + q c_i; q = 1/2 for walls and for the Ladd
+// law), the owning particle, the unwrapped offset of x_w from the particle centre (for the wall
+// velocity and the torque, correct across periodic boundaries) and, for Bouzidi with q < 1/2,
+// the second fluid node x_f - c_i (or noSecond, which selects the Ladd fallback).
+#pragma once
+
+#include "dem/Vec3.hpp"
+#include "lbm/Permeability.hpp"
+#include "lbm/StreamCollide.hpp"
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace lbm {
+
+// A sphere in lattice units: node (i, j, k) sits at lattice position (i, j, k).
+struct LatticeSphere {
+  dem::Vec3 centre;
+  double radius = 0.0;
+  dem::Vec3 velocity;        // lu per step
+  dem::Vec3 angularVelocity; // rad per step
+};
+
+struct Link {
+  static constexpr std::uint32_t noSecond = 0xffffffffu;
+  std::uint32_t fluid = 0;         // cell index of x_f
+  std::uint32_t solid = 0;         // cell index of x_s = x_f + c_i
+  std::uint32_t second = noSecond; // cell index of x_f - c_i (Bouzidi, q < 1/2)
+  std::int32_t owner = -2;         // particle index, or Wall
+  std::uint8_t dir = 0;            // i, pointing from x_f into the solid
+  float q = 0.5f;
+  dem::Vec3 arm; // x_w - X_p, unwrapped (particle links only)
+};
+
+class Geometry {
+public:
+  static constexpr std::int32_t Fluid = -1;
+  static constexpr std::int32_t Wall = -2;
+  static constexpr std::int32_t Open = -3;
+
+  Geometry(const GridShape& shape, std::array<bool, 3> periodic);
+
+  const GridShape& shape() const { return shape_; }
+  std::int32_t owner(std::size_t cell) const { return owner_[cell]; }
+  const std::vector<std::int32_t>& owners() const { return owner_; }
+  bool periodic(int axis) const { return periodic_[axis]; }
+
+  // Static cells, set before the first mapParticles call.
+  void setStatic(int x, int y, int z, std::int32_t code);
+  // Rebuild the wall links (call after the static cells are final).
+  void buildWallLinks();
+
+  // Map the spheres (replacing the previous particle cells) and rebuild the particle links.
+  // Fills `covered` (cells that were fluid and are now solid, with the covering particle) and
+  // `uncovered` (cells that were solid and are now fluid, with the particle that left them).
+  void mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw law);
+
+  const std::vector<Link>& wallLinks() const { return wallLinks_; }
+  const std::vector<Link>& particleLinks() const { return particleLinks_; }
+  struct Change {
+    std::uint32_t cell;
+    std::int32_t particle;
+    dem::Vec3 arm; // node position - particle centre, unwrapped
+  };
+  const std::vector<Change>& covered() const { return covered_; }
+  const std::vector<Change>& uncovered() const { return uncovered_; }
+  std::size_t fluidCellCount() const;
+
+  // Neighbour of (x, y, z) along c_i with periodic wrap; false if it leaves a non-periodic axis.
+  bool neighbour(int x, int y, int z, int i, std::uint32_t& cell) const;
+
+private:
+  GridShape shape_;
+  std::array<bool, 3> periodic_;
+  std::vector<std::int32_t> owner_;
+  std::vector<std::int32_t> staticOwner_;
+  std::vector<std::uint32_t> particleCells_;
+  std::vector<dem::Vec3> particleArms_; // per particle cell, node - centre (unwrapped)
+  std::vector<Link> wallLinks_, particleLinks_;
+  std::vector<Change> covered_, uncovered_;
+};
+
+} // namespace lbm

@@ -1,0 +1,262 @@
+// Permeability: fixed-bed permeability with the D3Q19 solver (see Permeability.hpp).
+//
+// Lattice layout per axis a (n_a = round(L_a / dx) cells across the box):
+//   periodic:           n_a nodes, node k at lo + (k + 1/2) dx;
+//   wall (not flow):    nodes 0 and n_a + 1 are no-slip wall layers, the half-way wall is on
+//                       the box face, fluid node k at lo + (k - 1/2) dx;
+//   flow, not periodic: nodes 0 and n_a + 1 are pressure planes (inlet rho_in, outlet rho_out).
+// Driving is sized from a Carman-Kozeny estimate so that Re = U_s d / nu is about
+// options.reynolds (Stokes regime; the result is independent of the magnitude there).
+#include "lbm/Permeability.hpp"
+
+#include "lbm/Solver.hpp"
+#include "lbm/Units.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace lbm {
+
+namespace {
+
+void validate(const dem::PermeabilityProblem& p, const LbmOptions& o) {
+  if (p.axis < 0 || p.axis > 2)
+    throw std::invalid_argument("lbm permeability: axis must be 0, 1 or 2 (x, y, z)");
+  if (!(p.viscosity > 0.0) || !(p.density > 0.0))
+    throw std::invalid_argument("lbm permeability: viscosity and density must be > 0");
+  if (p.packing.size() == 0)
+    throw std::invalid_argument("lbm permeability: the packing has no spheres");
+  if (!(o.resolution > 2.0))
+    throw std::invalid_argument("lbm permeability: --resolution (cells per diameter) must be > 2");
+  if (!(o.tolerance > 0.0) || o.checkInterval < 1 || o.maxSteps < 1)
+    throw std::invalid_argument("lbm permeability: tolerance must be > 0, checkInterval and maxSteps >= 1");
+  if (!(o.reynolds > 0.0) || o.reynolds > 1.0)
+    throw std::invalid_argument("lbm permeability: reynolds must be in (0, 1] (Stokes regime)");
+  const dem::Vec3 s = p.packing.box.size();
+  if (!(s.x > 0 && s.y > 0 && s.z > 0))
+    throw std::invalid_argument("lbm permeability: the box must have positive size on every axis");
+  for (double r : p.packing.radius)
+    if (!(r > 0.0))
+      throw std::invalid_argument("lbm permeability: every sphere radius must be > 0");
+}
+
+} // namespace
+
+dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& problem,
+                                            const LbmOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate(problem, options);
+  const dem::Packing& pk = problem.packing;
+  const int axis = problem.axis;
+  double dMean = 0.0;
+  for (double r : pk.radius)
+    dMean += 2.0 * r;
+  dMean /= static_cast<double>(pk.size());
+
+  // Cell size: fixed by the first periodic axis so that periodic sides hold whole cells.
+  const dem::Vec3 L = pk.box.size();
+  double dx = dMean / options.resolution;
+  for (int a = 0; a < 3; ++a)
+    if (pk.periodic[a]) {
+      dx = L[a] / std::max(1.0, std::round(L[a] / dx));
+      break;
+    }
+  int n[3], cells[3];
+  double offset[3];
+  for (int a = 0; a < 3; ++a) {
+    n[a] = std::max(1, static_cast<int>(std::lround(L[a] / dx)));
+    if (pk.periodic[a] && std::abs(n[a] * dx - L[a]) > 0.01 * L[a]) {
+      std::ostringstream m;
+      m << "lbm permeability: periodic side "
+        << "xyz"[a] << " = " << L[a] << " m is not a whole number of cells (" << L[a] / dx
+        << " at dx = " << dx << " m); choose --resolution so that every periodic side is a multiple";
+      throw std::invalid_argument(m.str());
+    }
+    cells[a] = pk.periodic[a] ? n[a] : n[a] + 2;
+    offset[a] = pk.periodic[a] ? 0.5 : -0.5;
+  }
+
+  SolverConfig cfg;
+  cfg.nx = cells[0];
+  cfg.ny = cells[1];
+  cfg.nz = cells[2];
+  cfg.periodic = pk.periodic;
+  cfg.collision = options.collision;
+  cfg.precision = options.precision;
+  cfg.boundaryLaw = options.boundaryLaw;
+  cfg.tau = options.tau;
+  cfg.magic = options.magic;
+  if (options.threads > 0)
+    omp_set_num_threads(options.threads);
+  auto solver = Solver::create(cfg);
+  Geometry& geo = solver->geometry();
+  const bool open = !pk.periodic[axis];
+  if (open) {
+    OpenPlane in;
+    in.axis = axis;
+    in.index = 0;
+    in.inwardStep = 1;
+    OpenPlane out = in;
+    out.index = cells[axis] - 1;
+    out.inwardStep = -1;
+    solver->addOpenPlane(in);
+    solver->addOpenPlane(out);
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (pk.periodic[a] || a == axis)
+      continue;
+    for (int z = 0; z < cells[2]; ++z)
+      for (int y = 0; y < cells[1]; ++y)
+        for (int x = 0; x < cells[0]; ++x) {
+          const int k = a == 0 ? x : (a == 1 ? y : z);
+          if (k == 0 || k == cells[a] - 1)
+            geo.setStatic(x, y, z, Geometry::Wall);
+        }
+  }
+  geo.buildWallLinks();
+
+  std::vector<LatticeSphere> spheres(pk.size());
+  for (std::size_t p = 0; p < pk.size(); ++p) {
+    for (int a = 0; a < 3; ++a)
+      spheres[p].centre[a] = (pk.centre[p][a] - pk.box.lo[a]) / dx - offset[a];
+    spheres[p].radius = pk.radius[p] / dx;
+  }
+  solver->setParticles(spheres);
+  const auto tMap0 = std::chrono::steady_clock::now();
+  solver->mapParticles();
+  const double mapSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tMap0).count();
+
+  // Interior (box) cells and fluid fraction.
+  const int lo[3] = {pk.periodic[0] ? 0 : 1, pk.periodic[1] ? 0 : 1, pk.periodic[2] ? 0 : 1};
+  const long long boxCells = static_cast<long long>(n[0]) * n[1] * n[2];
+  long long fluidCells = 0, solidCells = 0;
+  for (int z = lo[2]; z < lo[2] + n[2]; ++z)
+    for (int y = lo[1]; y < lo[1] + n[1]; ++y)
+      for (int x = lo[0]; x < lo[0] + n[0]; ++x) {
+        const std::int32_t o = geo.owner(solver->geometry().shape().index(x, y, z));
+        fluidCells += (o == Geometry::Fluid);
+        solidCells += (o >= 0);
+      }
+  const double porosity = static_cast<double>(fluidCells) / static_cast<double>(boxCells);
+  if (fluidCells == 0)
+    throw std::invalid_argument(
+        "lbm permeability: no fluid cell left at this resolution; raise --resolution");
+
+  // Driving from a Carman-Kozeny estimate k ~ eps^3 d^2 / (180 (1 - eps)^2).
+  const Units units(dx, options.tau, problem.viscosity / problem.density, problem.density);
+  const double nu = units.latticeViscosity();
+  const double dLu = dMean / dx;
+  const double epsC = std::clamp(porosity, 0.05, 0.999);
+  const double kEst = epsC * epsC * epsC * dLu * dLu / (180.0 * (1.0 - epsC) * (1.0 - epsC));
+  const double uTarget = options.reynolds * nu / dLu;
+  const double gradTarget = uTarget * nu / kEst; // lu pressure gradient
+  const double length = open ? static_cast<double>(n[axis] + 1) : static_cast<double>(n[axis]);
+  if (open) {
+    const double drho = std::min(3.0 * gradTarget * length, 0.02);
+    solver->initialise([&](int x, int y, int z) {
+      const int k = axis == 0 ? x : (axis == 1 ? y : z);
+      return CellState{1.0 + drho * (0.5 - double(k) / double(cells[axis] - 1)), {}};
+    });
+    solver->setOpenDensities(1.0 + 0.5 * drho, 1.0 - 0.5 * drho);
+  } else {
+    dem::Vec3 g;
+    g[axis] = gradTarget;
+    solver->setBodyForce(g);
+    solver->initialise([](int, int, int) { return CellState{1.0, {}}; });
+  }
+
+  // Superficial velocity along the axis: mean over the box cells, zero in solids.
+  auto superficial = [&]() {
+    double sum = 0.0;
+    for (int z = lo[2]; z < lo[2] + n[2]; ++z)
+      for (int y = lo[1]; y < lo[1] + n[1]; ++y)
+        for (int x = lo[0]; x < lo[0] + n[0]; ++x)
+          if (geo.owner(geo.shape().index(x, y, z)) == Geometry::Fluid)
+            sum += solver->cell(x, y, z).velocity[axis];
+    return sum / static_cast<double>(boxCells);
+  };
+  double uPrev = 0.0, us = 0.0;
+  bool converged = false;
+  long long steps = 0;
+  while (steps < options.maxSteps) {
+    for (int s = 0; s < options.checkInterval; ++s)
+      solver->step();
+    steps += options.checkInterval;
+    solver->checkHealth(0.3);
+    us = superficial();
+    if (steps > options.checkInterval && std::abs(us - uPrev) <= options.tolerance * std::abs(us)) {
+      converged = true;
+      break;
+    }
+    uPrev = us;
+  }
+  if (!converged) {
+    std::ostringstream m;
+    m << "lbm permeability: not converged after " << steps << " steps (relative change of U_s "
+      << std::abs(us - uPrev) / std::abs(us) << " > tolerance " << options.tolerance
+      << "); raise maxSteps, raise tau (faster diffusion per step) or lower the resolution";
+    throw std::runtime_error(m.str());
+  }
+
+  // Pressure gradient (lu) and force balance.
+  double grad = 0.0, dpBox = 0.0, balance = 0.0;
+  dem::Vec3 fSum = solver->wallForce();
+  for (const dem::Vec3& f : solver->particleForce())
+    fSum += f;
+  const double area = static_cast<double>(boxCells) / n[axis];
+  if (!open) {
+    grad = solver->bodyForce()[axis];
+    dpBox = grad * n[axis];
+    // Fluid-node forcing: the solids carry g * N_fluid by momentum exchange; adding the mean
+    // gradient's share on the solid volume (g * N_solid) gives the total, dP A = g V.
+    const double total = fSum[axis] + grad * static_cast<double>(solidCells);
+    balance = std::abs(total - dpBox * area) / (dpBox * area);
+  } else {
+    auto planeDensity = [&](int k) {
+      double s = 0.0;
+      int c = 0;
+      for (int v = 0; v < cells[(axis + 2) % 3]; ++v)
+        for (int u = 0; u < cells[(axis + 1) % 3]; ++u) {
+          int p[3];
+          p[axis] = k;
+          p[(axis + 1) % 3] = u;
+          p[(axis + 2) % 3] = v;
+          if (geo.owner(geo.shape().index(p[0], p[1], p[2])) == Geometry::Fluid) {
+            s += solver->cell(p[0], p[1], p[2]).density;
+            ++c;
+          }
+        }
+      return c ? s / c : 1.0;
+    };
+    grad = (planeDensity(1) - planeDensity(n[axis])) / 3.0 / static_cast<double>(n[axis] - 1);
+    dpBox = grad * n[axis];
+    const double dpPlanes = (planeDensity(0) - planeDensity(cells[axis] - 1)) / 3.0;
+    balance = std::abs(fSum[axis] - dpPlanes * area) / std::abs(dpPlanes * area);
+  }
+  if (!(grad > 0.0) || !(us > 0.0))
+    throw std::runtime_error("lbm permeability: no net flow along the axis (blocked packing?)");
+  const double kLu = nu * us / grad;
+
+  dem::PermeabilityResult r;
+  r.permeability_m2 = units.areaToSi(kLu);
+  r.k_over_d2 = kLu / (dLu * dLu);
+  r.porosity = porosity;
+  r.pressure_drop_pa = units.pressureToSi(dpBox);
+  r.flow_rate_m3_s = units.velocityToSi(us) * units.areaToSi(area);
+  r.force_balance_rel_error = balance;
+  r.component_wall_s = solver->componentSeconds();
+  r.component_wall_s[0].second += mapSeconds;
+  r.diagnostics = {
+      {"tau", options.tau},           {"magic", options.collision == Collision::Trt ? options.magic : 0.0},
+      {"cells_per_diameter", dLu},    {"nx", double(cells[0])},
+      {"ny", double(cells[1])},       {"nz", double(cells[2])},
+      {"steps", double(steps)},       {"mach_max", Units::mach(solver->maxSpeed())},
+      {"reynolds", us * dLu / nu},    {"superficial_velocity_lu", us},
+      {"pressure_gradient_lu", grad}, {"particle_links", double(geo.particleLinks().size())}};
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+} // namespace lbm

@@ -1,0 +1,358 @@
+// Solver: see Solver.hpp for the design and the order of one step.
+#include "lbm/Solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace lbm {
+
+using namespace d3q19;
+
+TauRange stableTauRange(Collision c) {
+  // BGK: nu = (tau - 1/2)/3 > 0 needs tau > 1/2; above ~2 the bounce-back wall position (and so
+  // any permeability) drifts by several per cent (physics.md 5.2, 5.6). TRT with fixed Lambda
+  // keeps the steady solution tau-independent; tau -> 1/2 is limited by stability at finite
+  // Mach, so 0.505 is the documented floor for both.
+  if (c == Collision::Bgk)
+    return {0.505, 2.0};
+  return {0.505, 5.0};
+}
+
+Solver::Solver(const SolverConfig& config)
+    : config_(config),
+      shape_(GridShape::make(config.nx, config.ny, config.nz,
+                             config.precision == Precision::Double ? sizeof(double) : sizeof(float))),
+      geometry_(shape_, config.periodic) {}
+
+std::vector<std::pair<std::string, double>> Solver::componentSeconds() const {
+  return {{"mapping", mappingSeconds_},
+          {"bounce_back", bounceSeconds_},
+          {"collide_stream", sweepSeconds_},
+          {"open_boundaries", openSeconds_}};
+}
+
+void Solver::addOpenPlane(const OpenPlane& plane) {
+  openPlanes_.push_back(plane);
+  const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
+  const int a = plane.axis, b = (a + 1) % 3, c = (a + 2) % 3;
+  for (int v = 0; v < n[c]; ++v)
+    for (int u = 0; u < n[b]; ++u) {
+      int p[3];
+      p[a] = plane.index;
+      p[b] = u;
+      p[c] = v;
+      geometry_.setStatic(p[0], p[1], p[2], Geometry::Open);
+    }
+}
+
+namespace {
+
+inline double equilibrium(int i, double rho, const dem::Vec3& u) {
+  const double cu = cx[i] * u.x + cy[i] * u.y + cz[i] * u.z;
+  return w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * dem::norm2(u));
+}
+
+dem::Vec3 velocityVector(int i) {
+  return {double(cx[i]), double(cy[i]), double(cz[i])};
+}
+
+template <class Real_T, template <class> class Coll_T> class SolverImpl final : public Solver {
+public:
+  explicit SolverImpl(const SolverConfig& config)
+      : Solver(config), src_(shape_), dst_(shape_), coll_(Coll_T<Real_T>::fromTau(config.tau, config.magic)) {
+  }
+
+  void initialise(const std::function<CellState(int, int, int)>& field) override {
+    for (int z = 0; z < shape_.nz; ++z)
+      for (int y = 0; y < shape_.ny; ++y)
+        for (int x = 0; x < shape_.nx; ++x) {
+          const CellState s = field(x, y, z);
+          const std::size_t c = shape_.index(x, y, z);
+          for (int i = 0; i < Q; ++i)
+            src_.pop(i)[c] = dst_.pop(i)[c] = Real_T(equilibrium(i, s.density, s.velocity));
+        }
+  }
+
+  void mapParticles() override {
+    force_.assign(spheres_.size(), dem::Vec3{});
+    torque_.assign(spheres_.size(), dem::Vec3{});
+    remap();
+  }
+
+  void step() override {
+    force_.assign(spheres_.size(), dem::Vec3{});
+    torque_.assign(spheres_.size(), dem::Vec3{});
+    wallForce_ = {};
+    const double t0 = omp_get_wtime();
+    if (remapEachStep_)
+      remap();
+    const double t1 = omp_get_wtime();
+    bounceBack(geometry_.particleLinks(), true);
+    bounceBack(geometry_.wallLinks(), false);
+    const double t2 = omp_get_wtime();
+    if (forced_) {
+      const UniformForce<Real_T> g{Real_T(bodyForce_.x), Real_T(bodyForce_.y), Real_T(bodyForce_.z)};
+      sweep(config_.kernel, src_, dst_, coll_, g, buffers_);
+    } else {
+      sweep(config_.kernel, src_, dst_, coll_, NoForce{}, buffers_);
+    }
+    const double t3 = omp_get_wtime();
+    for (const OpenPlane& p : openPlanes_)
+      applyOpenPlane(p);
+    std::swap(src_, dst_);
+    ++steps_;
+    const double t4 = omp_get_wtime();
+    mappingSeconds_ += t1 - t0;
+    bounceSeconds_ += t2 - t1;
+    sweepSeconds_ += t3 - t2;
+    openSeconds_ += t4 - t3;
+  }
+
+  CellState cell(int x, int y, int z) const override { return stateOf(shape_.index(x, y, z)); }
+
+  double fluidMass() const override {
+    double m = 0.0;
+    const auto& own = geometry_.owners();
+#pragma omp parallel for reduction(+ : m) schedule(static) if (shape_.cells >= parallelCells)
+    for (int z = 0; z < shape_.nz; ++z)
+      for (int y = 0; y < shape_.ny; ++y)
+        for (int x = 0; x < shape_.nx; ++x) {
+          const std::size_t c = shape_.index(x, y, z);
+          if (own[c] != Geometry::Fluid)
+            continue;
+          for (int i = 0; i < Q; ++i)
+            m += double(src_.pop(i)[c]);
+        }
+    return m;
+  }
+
+  dem::Vec3 fluidMomentum() const override {
+    double jx = 0, jy = 0, jz = 0;
+    const auto& own = geometry_.owners();
+#pragma omp parallel for reduction(+ : jx, jy, jz) schedule(static) if (shape_.cells >= parallelCells)
+    for (int z = 0; z < shape_.nz; ++z)
+      for (int y = 0; y < shape_.ny; ++y)
+        for (int x = 0; x < shape_.nx; ++x) {
+          const std::size_t c = shape_.index(x, y, z);
+          if (own[c] != Geometry::Fluid)
+            continue;
+          const CellState s = stateOf(c);
+          jx += s.density * s.velocity.x;
+          jy += s.density * s.velocity.y;
+          jz += s.density * s.velocity.z;
+        }
+    return {jx, jy, jz};
+  }
+
+  double maxSpeed() const override {
+    double m = 0.0;
+    const auto& own = geometry_.owners();
+#pragma omp parallel for reduction(max : m) schedule(static) if (shape_.cells >= parallelCells)
+    for (int z = 0; z < shape_.nz; ++z)
+      for (int y = 0; y < shape_.ny; ++y)
+        for (int x = 0; x < shape_.nx; ++x) {
+          const std::size_t c = shape_.index(x, y, z);
+          if (own[c] != Geometry::Fluid)
+            continue;
+          m = std::max(m, dem::norm(stateOf(c).velocity));
+        }
+    return m;
+  }
+
+  void checkHealth(double limit) const override {
+    const auto& own = geometry_.owners();
+    for (int z = 0; z < shape_.nz; ++z)
+      for (int y = 0; y < shape_.ny; ++y)
+        for (int x = 0; x < shape_.nx; ++x) {
+          const std::size_t c = shape_.index(x, y, z);
+          if (own[c] != Geometry::Fluid)
+            continue;
+          const CellState s = stateOf(c);
+          const double u = dem::norm(s.velocity);
+          if (std::isfinite(s.density) && s.density > 0.0 && std::isfinite(u) && u <= limit)
+            continue;
+          std::ostringstream m;
+          m << "lbm: the run diverged at step " << steps_ << ", cell (" << x << ", " << y << ", " << z
+            << "): density " << s.density << ", |u| = " << u << " lu (Mach " << u / std::sqrt(cs2)
+            << ", limit |u| = " << limit << "). Likely fix: ";
+          if (!std::isfinite(u) || !std::isfinite(s.density))
+            m << "raise tau (now " << config_.tau << ") or the resolution, or lower the driving velocity";
+          else
+            m << "lower the flow velocity (Mach > 0.1 breaks the incompressible limit), or raise tau (now "
+              << config_.tau << ") so the same SI flow runs at a smaller lattice velocity";
+          throw DivergenceError(m.str());
+        }
+  }
+
+private:
+  CellState stateOf(std::size_t c) const {
+    double rho = 0, jx = 0, jy = 0, jz = 0;
+    for (int i = 0; i < Q; ++i) {
+      const double f = double(src_.pop(i)[c]);
+      rho += f;
+      jx += cx[i] * f;
+      jy += cy[i] * f;
+      jz += cz[i] * f;
+    }
+    // Post-collision populations carry the full Guo force; the physical momentum has half.
+    jx -= 0.5 * bodyForce_.x;
+    jy -= 0.5 * bodyForce_.y;
+    jz -= 0.5 * bodyForce_.z;
+    return {rho, {jx / rho, jy / rho, jz / rho}};
+  }
+
+  dem::Vec3 wallVelocity(std::int32_t p, const dem::Vec3& arm) const {
+    const LatticeSphere& s = spheres_[p];
+    return s.velocity + dem::cross(s.angularVelocity, arm);
+  }
+
+  void remap() {
+    geometry_.mapParticles(spheres_, config_.boundaryLaw);
+    // Covered: the node's fluid momentum goes to the particle (Aidun, Lu and Ding 1998).
+    for (const Geometry::Change& ch : geometry_.covered()) {
+      const CellState s = stateOf(ch.cell);
+      const dem::Vec3 j = s.velocity * s.density;
+      force_[ch.particle] += j;
+      torque_[ch.particle] += dem::cross(ch.arm, j);
+    }
+    // Uncovered: refill with f_eq(mean density of the old fluid neighbours, wall velocity) and
+    // take that momentum from the particle.
+    const auto& unc = geometry_.uncovered();
+    std::vector<std::uint32_t> fresh;
+    fresh.reserve(unc.size());
+    for (const auto& ch : unc)
+      fresh.push_back(ch.cell);
+    std::sort(fresh.begin(), fresh.end());
+    std::vector<double> rhoMean(unc.size(), 1.0);
+    for (std::size_t k = 0; k < unc.size(); ++k) {
+      const std::uint32_t c = unc[k].cell;
+      const int x = static_cast<int>(c % shape_.sx);
+      const int y = static_cast<int>((c / shape_.sx) % shape_.ny);
+      const int z = static_cast<int>(c / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
+      double sum = 0.0;
+      int count = 0;
+      for (int i = 1; i < Q; ++i) {
+        std::uint32_t nb;
+        if (!geometry_.neighbour(x, y, z, i, nb) || geometry_.owner(nb) != Geometry::Fluid ||
+            std::binary_search(fresh.begin(), fresh.end(), nb))
+          continue;
+        sum += stateOf(nb).density;
+        ++count;
+      }
+      if (count > 0)
+        rhoMean[k] = sum / count;
+    }
+    for (std::size_t k = 0; k < unc.size(); ++k) {
+      const auto& ch = unc[k];
+      dem::Vec3 u;
+      if (ch.particle >= 0 && static_cast<std::size_t>(ch.particle) < spheres_.size())
+        u = wallVelocity(ch.particle, ch.arm);
+      for (int i = 0; i < Q; ++i)
+        src_.pop(i)[ch.cell] = Real_T(equilibrium(i, rhoMean[k], u));
+      if (ch.particle >= 0 && static_cast<std::size_t>(ch.particle) < spheres_.size()) {
+        const dem::Vec3 j = u * rhoMean[k];
+        force_[ch.particle] -= j;
+        torque_[ch.particle] -= dem::cross(ch.arm, j);
+      }
+    }
+  }
+
+  // Step 2 of Solver.hpp: bounced populations into the solid slots, and momentum exchange.
+  void bounceBack(const std::vector<Link>& links, bool particles) {
+    const auto& own = geometry_.owners();
+    for (const Link& l : links) {
+      if (own[l.fluid] != Geometry::Fluid)
+        continue; // a wall link whose fluid node a particle now covers
+      const int i = l.dir, o = opposite(i);
+      const dem::Vec3 c = velocityVector(i);
+      dem::Vec3 uw;
+      if (particles)
+        uw = wallVelocity(l.owner, l.arm);
+      const double fi = double(src_.pop(i)[l.fluid]);
+      const double moving = 6.0 * w[i] * dem::dot(c, uw); // 2 w_i rho0 c_i.u_w / cs2, rho0 = 1
+      double b;
+      const double q = l.q;
+      if (q == 0.5 || (q < 0.5 && l.second == Link::noSecond)) {
+        b = fi - moving;
+      } else if (q < 0.5) {
+        b = 2.0 * q * fi + (1.0 - 2.0 * q) * double(src_.pop(i)[l.second]) - moving;
+      } else {
+        const double inv = 1.0 / (2.0 * q);
+        b = inv * fi + (2.0 * q - 1.0) * inv * double(src_.pop(o)[l.fluid]) - inv * moving;
+      }
+      src_.pop(o)[l.solid] = Real_T(b);
+      if (particles) {
+        const dem::Vec3 f = (c - uw) * fi + (c + uw) * b;
+        force_[l.owner] += f;
+        torque_[l.owner] += dem::cross(l.arm, f);
+      } else {
+        wallForce_ += c * (fi + b);
+      }
+    }
+  }
+
+  void applyOpenPlane(const OpenPlane& p) {
+    const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
+    const int a = p.axis, b = (a + 1) % 3, cAxis = (a + 2) % 3;
+#pragma omp parallel for schedule(static) if (shape_.cells >= parallelCells)
+    for (int v = 0; v < n[cAxis]; ++v)
+      for (int u = 0; u < n[b]; ++u) {
+        int q[3];
+        q[a] = p.index;
+        q[b] = u;
+        q[cAxis] = v;
+        const std::size_t cell = shape_.index(q[0], q[1], q[2]);
+        q[a] = p.index + p.inwardStep;
+        const std::size_t in = shape_.index(q[0], q[1], q[2]);
+        if (geometry_.owner(cell) != Geometry::Open)
+          continue;
+        double rho = 0, jx = 0, jy = 0, jz = 0;
+        for (int i = 0; i < Q; ++i) {
+          const double f = double(dst_.pop(i)[in]);
+          rho += f;
+          jx += cx[i] * f;
+          jy += cy[i] * f;
+          jz += cz[i] * f;
+        }
+        dem::Vec3 uIn{(jx - 0.5 * bodyForce_.x) / rho, (jy - 0.5 * bodyForce_.y) / rho,
+                      (jz - 0.5 * bodyForce_.z) / rho};
+        if (geometry_.owner(in) != Geometry::Fluid) {
+          uIn = {};
+          rho = 1.0;
+        }
+        const double rhoB = p.kind == OpenKind::Pressure ? p.density : rho;
+        const dem::Vec3 uB = p.kind == OpenKind::Pressure ? uIn : p.velocity;
+        for (int i = 0; i < Q; ++i)
+          dst_.pop(i)[cell] = Real_T(equilibrium(i, rhoB, uB));
+      }
+  }
+
+  PdfField<Real_T> src_, dst_;
+  Coll_T<Real_T> coll_;
+  SweepBuffers<Real_T> buffers_;
+};
+
+} // namespace
+
+std::unique_ptr<Solver> Solver::create(const SolverConfig& c) {
+  const TauRange r = stableTauRange(c.collision);
+  if (!(c.tau >= r.lo && c.tau <= r.hi))
+    throw std::invalid_argument("lbm: tau = " + std::to_string(c.tau) + " is outside the stable range [" +
+                                std::to_string(r.lo) + ", " + std::to_string(r.hi) + "] for " +
+                                toString(c.collision) + "; change [lbm] tau");
+  if (c.nx < 2 || c.ny < 2 || c.nz < 2)
+    throw std::invalid_argument("lbm: lattice must have at least 2 cells per axis");
+  if (c.collision == Collision::Trt && !(c.magic > 0.0))
+    throw std::invalid_argument("lbm: TRT magic parameter must be > 0 (3/16 or 1/4 are usual)");
+  const bool dbl = c.precision == Precision::Double;
+  if (c.collision == Collision::Trt)
+    return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, TrtCollision>(c))
+               : std::unique_ptr<Solver>(new SolverImpl<float, TrtCollision>(c));
+  return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, BgkCollision>(c))
+             : std::unique_ptr<Solver>(new SolverImpl<float, BgkCollision>(c));
+}
+
+} // namespace lbm

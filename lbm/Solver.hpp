@@ -1,0 +1,157 @@
+// Solver: the D3Q19 lattice Boltzmann solver (lattice units throughout; SI lives in Units).
+//
+// Design. lbm/ is organised as
+//   D3Q19.hpp          velocity set, weights, opposites
+//   StreamCollide.hpp  two-lattice SoA pull sweep with TRT/BGK and Guo forcing as compile-time
+//                      policies, three kernel variants (Direct, Split, Fused)
+//   Mapping.hpp/.cpp   cell owners (fluid, wall, open plane, particle) and the bounce-back links
+//   Solver.hpp/.cpp    this file: one step = map particles (covering/refilling), bounce-back and
+//                      momentum exchange on the link list, the sweep, open boundaries
+//   Units.hpp/.cpp     the single SI <-> lattice conversion, with the stability checks
+//   Permeability.*     fixed-bed permeability (`porebench permeability --fluid lbm`)
+//   LbmFluidModel.*    dem::FluidModel for coupled DEM-LBM runs
+//
+// One step, in order (the lattice holds post-collision populations f*):
+//  1. mapParticles (moving particles only): newly covered cells give their fluid momentum to the
+//     particle; uncovered cells are refilled with f_eq(rho_mean of fluid neighbours, u_wall)
+//     (Aidun, Lu and Ding 1998) and the particle loses that momentum; links are rebuilt.
+//  2. For every link (x_f, i, x_s = x_f + c_i) the bounced population
+//     f_ibar(x_f, t+1) is written into the solid node's slot src(x_s, ibar), which is exactly
+//     the value the pull at x_f reads. Ladd 1994: f_i*(x_f) - 6 w_i rho0 c_i.u_w. Bouzidi,
+//     Firdaouss and Lallemand 2001 (physics.md 5.3) interpolates with f_i*(x_f - c_i) (q < 1/2)
+//     or f_ibar*(x_f) (q >= 1/2), falling back to Ladd when x_f - c_i is not fluid.
+//     Momentum exchange per link, Galilean-invariant form of Wen et al. 2014 (J. Comput. Phys.
+//     266:161, Eq. as in physics.md 5.3): F = (c_i - u_w) f_i* + (c_i + u_w) f_ibar(t+1);
+//     torque (x_w - X_p) x F. (For u_w = 0 this is the Ladd/Mei form.)
+//  3. Pull stream-collide over the whole box (walls and particle interiors included; their
+//     values are never read by fluid nodes except through the slots written in 2).
+//  4. Open planes (non-periodic flow axis): every population of the inlet/outlet plane is set
+//     to f_eq(rho_bc, u of the adjacent interior plane node) (pressure boundary), or to
+//     f_eq(rho of the neighbour, u_bc) (velocity boundary).
+// Body force: a uniform force density g (Guo forcing) acts on every node in the sweep; only fluid
+// nodes matter, so it is a force on the fluid nodes, the same flow as a mean pressure gradient
+// -dp/dx = g; the momentum-exchange force on the particles is then eps * F_tot (physics.md 3.1).
+#pragma once
+
+#include "dem/Vec3.hpp"
+#include "lbm/Mapping.hpp"
+#include "lbm/Permeability.hpp"
+#include "lbm/StreamCollide.hpp"
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace lbm {
+
+struct SolverConfig {
+  int nx = 0, ny = 0, nz = 0; // cells, including wall and open layers
+  std::array<bool, 3> periodic{true, true, true};
+  Collision collision = Collision::Trt;
+  Precision precision = Precision::Double;
+  BoundaryLaw boundaryLaw = BoundaryLaw::Bouzidi;
+  double tau = 1.0;
+  double magic = 3.0 / 16.0;
+  KernelVariant kernel = KernelVariant::Split;
+};
+
+enum class OpenKind { Pressure, Velocity };
+struct OpenPlane {
+  int axis = 2;
+  int index = 0;      // plane index along axis
+  int inwardStep = 1; // +1 for the low plane, -1 for the high plane
+  OpenKind kind = OpenKind::Pressure;
+  double density = 1.0; // pressure boundary
+  dem::Vec3 velocity;   // velocity boundary
+};
+
+struct CellState {
+  double density = 0.0;
+  dem::Vec3 velocity;
+};
+
+// Thrown when a run goes unstable; the message names the step, the cell and the likely fix.
+struct DivergenceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Solver {
+public:
+  static std::unique_ptr<Solver> create(const SolverConfig& config);
+  virtual ~Solver() = default;
+
+  const SolverConfig& config() const { return config_; }
+  Geometry& geometry() { return geometry_; }
+  const Geometry& geometry() const { return geometry_; }
+  long long stepCount() const { return steps_; }
+
+  void setBodyForce(const dem::Vec3& g) {
+    bodyForce_ = g;
+    forced_ = dem::norm2(g) > 0.0;
+  }
+  const dem::Vec3& bodyForce() const { return bodyForce_; }
+  void addOpenPlane(const OpenPlane& plane);
+  // Pressure planes: density of the low (inwardStep +1) and high (inwardStep -1) planes.
+  void setOpenDensities(double low, double high) {
+    for (OpenPlane& p : openPlanes_)
+      p.density = p.inwardStep > 0 ? low : high;
+  }
+
+  // Initial state: f = f_eq(rho, u) of the given field, on every cell.
+  virtual void initialise(const std::function<CellState(int, int, int)>& field) = 0;
+  // Particles for the next step (lattice units). Moving ones need this every step.
+  void setParticles(std::vector<LatticeSphere> spheres) { spheres_ = std::move(spheres); }
+  const std::vector<LatticeSphere>& particles() const { return spheres_; }
+  // Re-map the particles now (covering/refilling); step() does it too when remapEachStep.
+  virtual void mapParticles() = 0;
+  void setRemapEachStep(bool on) { remapEachStep_ = on; }
+
+  virtual void step() = 0;
+
+  // Hydrodynamic force and torque on each particle during the last step (lu), and the force
+  // on the static walls.
+  const std::vector<dem::Vec3>& particleForce() const { return force_; }
+  const std::vector<dem::Vec3>& particleTorque() const { return torque_; }
+  const dem::Vec3& wallForce() const { return wallForce_; }
+  // Accumulated wall time: mapping (covering, refilling, links), bounce_back (links and momentum
+  // exchange), collide_stream (the sweep), open_boundaries.
+  std::vector<std::pair<std::string, double>> componentSeconds() const;
+
+  // Macroscopic state of one cell (physical velocity, with the half force of Guo forcing).
+  virtual CellState cell(int x, int y, int z) const = 0;
+  // Sums over fluid cells: mass, momentum (physical).
+  virtual double fluidMass() const = 0;
+  virtual dem::Vec3 fluidMomentum() const = 0;
+  // Throws DivergenceError if a fluid cell is not finite or |u| exceeds maxSpeed (lu).
+  virtual void checkHealth(double maxSpeed) const = 0;
+  // Largest |u| over fluid cells.
+  virtual double maxSpeed() const = 0;
+
+protected:
+  explicit Solver(const SolverConfig& config);
+
+  SolverConfig config_;
+  GridShape shape_;
+  Geometry geometry_;
+  dem::Vec3 bodyForce_;
+  bool forced_ = false;
+  bool remapEachStep_ = false;
+  std::vector<OpenPlane> openPlanes_;
+  std::vector<LatticeSphere> spheres_;
+  std::vector<dem::Vec3> force_, torque_;
+  dem::Vec3 wallForce_;
+  long long steps_ = 0;
+  double mappingSeconds_ = 0, bounceSeconds_ = 0, sweepSeconds_ = 0, openSeconds_ = 0;
+};
+
+// The tau range each collision operator accepts (lu): BGK and TRT need tau > 1/2; the upper
+// bound keeps BGK bounce-back walls within a few per cent of their mid-link position.
+struct TauRange {
+  double lo, hi;
+};
+TauRange stableTauRange(Collision c);
+
+} // namespace lbm

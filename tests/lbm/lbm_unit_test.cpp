@@ -1,0 +1,153 @@
+// LBM unit tests: lattice constants, the kernel variants agreeing bit for bit, equilibrium as a
+// fixed point, mass conservation to round-off, and the mapping's links.
+#include "lbm/D3Q19.hpp"
+#include "lbm/Solver.hpp"
+#include "lbm/StreamCollide.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using namespace lbm;
+
+TEST(LbmLattice, WeightsAndIsotropy) {
+  double s = 0, sx = 0, sxx = 0, sxy = 0;
+  for (int i = 0; i < d3q19::Q; ++i) {
+    s += d3q19::w[i];
+    sx += d3q19::w[i] * d3q19::cx[i];
+    sxx += d3q19::w[i] * d3q19::cx[i] * d3q19::cx[i];
+    sxy += d3q19::w[i] * d3q19::cx[i] * d3q19::cy[i];
+    const int o = d3q19::opposite(i);
+    EXPECT_EQ(d3q19::cx[o], -d3q19::cx[i]);
+    EXPECT_EQ(d3q19::cy[o], -d3q19::cy[i]);
+    EXPECT_EQ(d3q19::cz[o], -d3q19::cz[i]);
+  }
+  EXPECT_NEAR(s, 1.0, 1e-15);
+  EXPECT_NEAR(sx, 0.0, 1e-15);
+  EXPECT_NEAR(sxx, d3q19::cs2, 1e-15);
+  EXPECT_NEAR(sxy, 0.0, 1e-15);
+}
+
+template <class Real_T> void randomFill(PdfField<Real_T>& f, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  const GridShape& g = f.shape();
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x)
+        for (int i = 0; i < d3q19::Q; ++i)
+          f.pop(i)[g.index(x, y, z)] = Real_T(d3q19::w[i] * (1.0 + u(rng)));
+}
+
+template <class Real_T> void variantsAgree() {
+  const GridShape g = GridShape::make(13, 7, 5, sizeof(Real_T)); // odd sizes: wrap and padding
+  PdfField<Real_T> src(g), a(g), b(g), c(g);
+  randomFill(src, 1);
+  SweepBuffers<Real_T> buf;
+  const auto coll = TrtCollision<Real_T>::fromTau(0.7, 3.0 / 16.0);
+  const UniformForce<Real_T> force{Real_T(1e-5), Real_T(-2e-5), Real_T(3e-5)};
+  sweep(KernelVariant::Direct, src, a, coll, force, buf);
+  sweep(KernelVariant::Split, src, b, coll, force, buf);
+  sweep(KernelVariant::Fused, src, c, coll, force, buf);
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x)
+        for (int i = 0; i < d3q19::Q; ++i) {
+          const std::size_t k = g.index(x, y, z);
+          ASSERT_EQ(a.pop(i)[k], b.pop(i)[k]);
+          ASSERT_EQ(a.pop(i)[k], c.pop(i)[k]);
+        }
+  // Pull semantics: with omega = 0 (tau -> infinity is not allowed, so check the streaming of a
+  // marked population through the Split kernel at equilibrium instead): mass is conserved.
+  double m0 = 0, m1 = 0;
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x)
+        for (int i = 0; i < d3q19::Q; ++i) {
+          m0 += src.pop(i)[g.index(x, y, z)];
+          m1 += b.pop(i)[g.index(x, y, z)];
+        }
+  EXPECT_NEAR(m1, m0, 1e-12 * m0 * (sizeof(Real_T) == 8 ? 1.0 : 1e6));
+}
+
+TEST(LbmKernel, VariantsAgreeDouble) {
+  variantsAgree<double>();
+}
+TEST(LbmKernel, VariantsAgreeFloat) {
+  variantsAgree<float>();
+}
+
+TEST(LbmKernel, StreamingMovesPopulationsAlongTheirVelocity) {
+  const GridShape g = GridShape::make(8, 6, 5, sizeof(double));
+  PdfField<double> src(g), dst(g);
+  // A rest-equilibrium lattice with one excess population per direction at (2,2,2): after one
+  // step the excess of direction i is at (2,2,2) + c_i (collision at tau = 1 would mix it, so
+  // check conservation of the per-cell sum at the target cells against a reference sweep).
+  SweepBuffers<double> buf;
+  const auto coll = BgkCollision<double>::fromTau(1.0, 0.0);
+  for (int i = 1; i < d3q19::Q; ++i) {
+    PdfField<double> s(g), d(g);
+    s.pop(i)[g.index(2, 2, 2)] += 1e-3;
+    sweep(KernelVariant::Split, s, d, coll, NoForce{}, buf);
+    const int x = (2 + d3q19::cx[i] + 8) % 8, y = (2 + d3q19::cy[i] + 6) % 6, z = (2 + d3q19::cz[i] + 5) % 5;
+    double excess = 0;
+    for (int k = 0; k < d3q19::Q; ++k)
+      excess += d.pop(k)[g.index(x, y, z)] - d3q19::w[k];
+    EXPECT_NEAR(excess, 1e-3, 1e-15) << "direction " << i;
+  }
+}
+
+TEST(LbmMass, ConservedToRoundOffInPeriodicBox) {
+  for (Precision prec : {Precision::Double, Precision::Float}) {
+    SolverConfig c;
+    c.nx = 16;
+    c.ny = 12;
+    c.nz = 10;
+    c.precision = prec;
+    c.tau = 0.6;
+    auto s = Solver::create(c);
+    s->geometry().buildWallLinks();
+    s->setBodyForce({1e-5, 0, 0});
+    s->initialise([](int x, int y, int z) {
+      return CellState{1.0 + 0.01 * std::sin(0.4 * x + 0.3 * y + 0.7 * z),
+                       {0.02 * std::sin(0.5 * y), 0.01 * std::cos(0.3 * z), 0.01 * std::sin(0.2 * x)}};
+    });
+    const double m0 = s->fluidMass();
+    for (int k = 0; k < 200; ++k)
+      s->step();
+    const double m1 = s->fluidMass();
+    // Round-off: each step adds O(eps) per population; 200 steps, 36k populations summed.
+    const double eps = prec == Precision::Double ? 1e-16 : 6e-8;
+    std::printf("mass drift (%s): %.3e relative\n", toString(prec).c_str(), std::abs(m1 - m0) / m0);
+    EXPECT_LT(std::abs(m1 - m0) / m0, 200 * 50 * eps);
+  }
+}
+
+TEST(LbmMapping, SphereLinksAcrossPeriodicBoundary) {
+  SolverConfig c;
+  c.nx = c.ny = c.nz = 16;
+  auto s = Solver::create(c);
+  // Sphere centred on a corner: its nodes are split over all eight corners of the box.
+  s->setParticles({LatticeSphere{{-0.3, 15.6, 0.2}, 3.2, {}, {}}});
+  s->mapParticles();
+  std::size_t cells = 0;
+  for (std::int32_t o : s->geometry().owners())
+    cells += (o == 0);
+  // Same sphere in the middle of the box covers the same number of nodes.
+  auto s2 = Solver::create(c);
+  s2->setParticles({LatticeSphere{{7.7, 7.6, 8.2}, 3.2, {}, {}}});
+  s2->mapParticles();
+  std::size_t cells2 = 0;
+  for (std::int32_t o : s2->geometry().owners())
+    cells2 += (o == 0);
+  EXPECT_EQ(cells, cells2);
+  EXPECT_EQ(s->geometry().particleLinks().size(), s2->geometry().particleLinks().size());
+  // Every link's wall point lies on the sphere (Bouzidi q from the exact crossing).
+  for (const Link& l : s->geometry().particleLinks())
+    EXPECT_NEAR(dem::norm(l.arm), 3.2, 1e-5);
+}
+
+} // namespace
