@@ -5,20 +5,54 @@
 # here: add the .cpp and its row in SuiteRegistry.cpp.
 file(GLOB harness_suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suites/*.cpp)
 file(GLOB harness_metric_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Metrics*.cpp)
+file(GLOB harness_comparison_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/comparison/*.cpp)
 file(GLOB harness_plot_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.py)
+
+# `porebench permeability` calls the fluid modules' computePermeability once they are implemented.
+if(EXISTS ${PROJECT_SOURCE_DIR}/dempnm/Permeability.cpp)
+  set(harness_have_pnm ON)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/lbm/Permeability.cpp)
+  set(harness_have_lbm ON)
+endif()
 
 add_library(porebench_harness STATIC
   TomlTable.cpp
   SceneReader.cpp
   FluidRegistry.cpp
+  Json.cpp
+  Output.cpp
+  OutputH5.cpp
+  OutputParticles.cpp
+  Plot.cpp
+  Report.cpp
+  Builder.cpp
+  Progress.cpp
+  RunCommand.cpp
+  PermeabilityCommand.cpp
+  SuiteCommand.cpp
+  SuiteRegistry.cpp
   ${harness_suite_sources}
   ${harness_metric_sources}
+  ${harness_comparison_sources}
 )
-target_include_directories(porebench_harness PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(porebench_harness PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(porebench_harness PUBLIC ${HDF5_DEFINITIONS})
 target_link_libraries(porebench_harness
-  PUBLIC porebench_dem porebench_pnm porebench_lbm toml11::toml11 fmt::fmt
+  PUBLIC porebench_dem porebench_pnm porebench_lbm toml11::toml11 fmt::fmt ${HDF5_LIBRARIES}
   PRIVATE porebench_options)
 target_compile_definitions(porebench_harness PRIVATE
   POREBENCH_GIT_SHA="${POREBENCH_GIT_SHA}"
   POREBENCH_VERSION="${PROJECT_VERSION}"
-  POREBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  POREBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POREBENCH_HAVE_PNM_PERMEABILITY=$<BOOL:${harness_have_pnm}>
+  POREBENCH_HAVE_LBM_PERMEABILITY=$<BOOL:${harness_have_lbm}>)
+
+add_executable(porebench main.cpp)
+target_link_libraries(porebench PRIVATE porebench_harness porebench_options CLI11::CLI11)
+
+# Plot scripts next to the binary, so an installed or copied build finds them (Plot.hpp).
+foreach(script ${harness_plot_scripts})
+  get_filename_component(script_name ${script} NAME)
+  configure_file(${script} ${CMAKE_CURRENT_BINARY_DIR}/plots/${script_name} COPYONLY)
+endforeach()

@@ -28,7 +28,7 @@ struct CaseResult {
   std::map<std::string, double> metrics;
   std::optional<ReferenceValue> reference;
   std::optional<double> tolerance; // relative unless the case says otherwise
-  std::optional<bool> pass; // nullopt: informational case, no pass/fail
+  std::optional<bool> pass;        // nullopt: informational case, no pass/fail
   double wall_s = 0.0;
   double cpu_s = 0.0;
   double peak_rss_mb = 0.0;
@@ -74,5 +74,14 @@ public:
 // Registry of suites by name; each suite's .cpp registers itself in harness/SuiteRegistry.cpp.
 using SuiteFactory = std::function<std::unique_ptr<Suite>()>;
 const std::map<std::string, SuiteFactory>& suiteRegistry();
+
+// The suites whose quick cases make up `porebench suite quick`, in report order (each is run with
+// SuiteContext::quick = true and its result merged). Defined in harness/SuiteRegistry.cpp.
+const std::vector<std::string>& quickSuiteParts();
+
+// Runs the named suites in turn and merges their results under `name` (used by "quick" and
+// "all"). A suite that throws becomes a failed case "<suite>: error" with the message, and the
+// others still run. Defined in harness/suites/QuickSuite.cpp.
+SuiteResult runComposite(const std::string& name, const std::vector<std::string>& parts, const SuiteContext& context);
 
 } // namespace harness

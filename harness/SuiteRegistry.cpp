@@ -17,7 +17,7 @@ const std::map<std::string, SuiteFactory>& suiteRegistry() {
 }
 
 const std::vector<std::string>& quickSuiteParts() {
-  static const std::vector<std::string> parts = {"dem", "periodic-cell"};
+  static const std::vector<std::string> parts = {"dem"};
   return parts;
 }
 

@@ -1,0 +1,55 @@
+// Commands: the three `porebench` commands (design.md "Command line"), as functions returning
+// the process exit code, so tests and main.cpp share them.
+//   0  success (a suite ran; its cases may still fail, see summary.json and --strict)
+//   1  a run failed while running (instability, I/O, a fluid model error)
+//   2  bad input: scene errors, bad options; nothing is written
+//   4  `suite --strict` and at least one case failed
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace harness {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRunFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitCasesFailed = 4;
+
+struct RunCommandOptions {
+  std::filesystem::path scene;
+  std::optional<std::string> fluid;
+  std::filesystem::path outDir; // empty: out/<scene stem>
+  int threads = 0;              // 0: OpenMP default
+};
+int runCommand(const RunCommandOptions& options);
+
+struct PermeabilityCommandOptions {
+  std::filesystem::path packing;
+  std::string box; // "x0,y0,z0,x1,y1,z1" in m
+  std::string axis = "z";
+  std::string periodic; // "x,y" or ""
+  std::string fluid = "pnm";
+  double resolution = 16.0;   // LBM cells per mean diameter
+  double viscosity = 1.8e-5;  // Pa s
+  double density = 1.2;       // kg/m^3
+  std::filesystem::path json; // empty: print only
+  int threads = 0;
+};
+int permeabilityCommand(const PermeabilityCommandOptions& options);
+
+struct SuiteCommandOptions {
+  std::string name;
+  bool quick = false;
+  std::filesystem::path outDir; // empty: report-<name>
+  int threads = 0;
+  bool strict = false; // exit 4 if a case fails
+  std::string commandLine;
+};
+int suiteCommand(const SuiteCommandOptions& options);
+
+// Threads the run will use (OpenMP max threads after applying `requested`; 0 keeps the default).
+int applyThreads(int requested);
+
+} // namespace harness

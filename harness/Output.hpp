@@ -1,0 +1,62 @@
+// Output: the file contracts every command shares (design.md "Output files").
+// - Atomic writes: every file is written under a temporary name in the same folder and renamed
+//   when complete, so a killed run never leaves a truncated file that looks whole.
+// - summary.json: the design.md schema, built from harness::CaseResult rows; round-trips.
+// - Build provenance (version, git sha from CMake's POREBENCH_GIT_SHA) and process figures
+//   (wall, CPU, peak RSS) for the summary rows.
+#pragma once
+
+#include "harness/Json.hpp"
+#include "harness/Suite.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace harness {
+
+// Calls `write(tmp)` with a temporary path next to `path`, then renames tmp to `path`. If write
+// throws, the temporary is removed and the exception propagates: `path` is untouched.
+void writeAtomically(const std::filesystem::path& path,
+                     const std::function<void(const std::filesystem::path& tmp)>& write);
+void writeTextAtomically(const std::filesystem::path& path, const std::string& text);
+// The temporary name writeAtomically uses for `path` (tests check it is gone).
+std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
+
+std::string porebenchVersion();
+std::string gitSha();
+// Folder of harness sources in the build's source tree (plots/ scripts are found relative to it).
+std::filesystem::path sourceDir();
+
+// Wall and process-CPU seconds since construction.
+class Stopwatch {
+public:
+  Stopwatch();
+  double wallSeconds() const;
+  double cpuSeconds() const;
+
+private:
+  std::chrono::steady_clock::time_point wall0_;
+  double cpu0_;
+};
+double processCpuSeconds();
+double peakRssMb(); // peak resident set of this process so far, MiB
+
+struct SummaryHeader {
+  std::string suite; // suite name, or "run" / "permeability"
+  int threads = 1;
+  std::string version = porebenchVersion();
+  std::string gitSha = harness::gitSha();
+};
+
+Json caseToJson(const CaseResult& c);
+CaseResult caseFromJson(const Json& j); // throws std::runtime_error on a schema mismatch
+Json summaryToJson(const SummaryHeader& header, const std::vector<CaseResult>& cases);
+// Reads a summary back; throws std::runtime_error naming the first missing or mistyped field.
+std::vector<CaseResult> casesFromSummary(const Json& summary, SummaryHeader* header = nullptr);
+void writeSummary(const std::filesystem::path& file, const SummaryHeader& header,
+                  const std::vector<CaseResult>& cases);
+
+} // namespace harness

@@ -1,0 +1,148 @@
+// PermeabilityCommand: `porebench permeability --packing FILE.csv --box x0,y0,z0,x1,y1,z1
+// [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--resolution N] [--json FILE]` (design.md).
+// Reads the packing (dem/PackingIo), poses dem::PermeabilityProblem and hands it to
+// dempnm::computePermeability or lbm::computePermeability; prints and writes the result JSON.
+#include "dem/PackingIo.hpp"
+#include "harness/Commands.hpp"
+#include "harness/Json.hpp"
+#include "harness/Output.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <sstream>
+#if POREBENCH_HAVE_PNM_PERMEABILITY
+#include "dempnm/Permeability.hpp"
+#endif
+#if POREBENCH_HAVE_LBM_PERMEABILITY
+#include "lbm/Permeability.hpp"
+#endif
+
+namespace harness {
+
+namespace {
+
+std::vector<std::string> splitComma(const std::string& s) {
+  std::vector<std::string> parts;
+  std::stringstream in(s);
+  for (std::string part; std::getline(in, part, ',');)
+    if (!part.empty())
+      parts.push_back(part);
+  return parts;
+}
+
+int axisIndex(const std::string& name) {
+  if (name == "x")
+    return 0;
+  if (name == "y")
+    return 1;
+  if (name == "z")
+    return 2;
+  throw std::invalid_argument("axis \"" + name + "\" is not one of x, y, z");
+}
+
+dem::Box parseBox(const std::string& text) {
+  const auto parts = splitComma(text);
+  if (parts.size() != 6)
+    throw std::invalid_argument("--box wants 6 comma-separated numbers x0,y0,z0,x1,y1,z1 (m), got \"" + text +
+                                "\"");
+  double v[6];
+  for (int i = 0; i < 6; ++i) {
+    std::size_t used = 0;
+    try {
+      v[i] = std::stod(parts[i], &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != parts[i].size())
+      throw std::invalid_argument("--box: \"" + parts[i] + "\" is not a number");
+  }
+  dem::Box box{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+  for (int k = 0; k < 3; ++k)
+    if (!(box.hi[k] > box.lo[k]))
+      throw std::invalid_argument("--box: the upper corner must exceed the lower corner on every axis");
+  return box;
+}
+
+} // namespace
+
+int permeabilityCommand(const PermeabilityCommandOptions& o) {
+  dem::PermeabilityProblem problem;
+  try {
+    if (o.fluid != "pnm" && o.fluid != "lbm")
+      throw std::invalid_argument("--fluid \"" + o.fluid + "\": allowed: pnm, lbm");
+    if (!(o.viscosity > 0.0) || !(o.density > 0.0))
+      throw std::invalid_argument("--viscosity and --density must be positive");
+    std::array<bool, 3> periodic{};
+    for (const auto& a : splitComma(o.periodic))
+      periodic[axisIndex(a)] = true;
+    problem.packing = dem::readPackingCsv(o.packing.string(), parseBox(o.box), periodic);
+    problem.axis = axisIndex(o.axis);
+    problem.viscosity = o.viscosity;
+    problem.density = o.density;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  applyThreads(o.threads);
+  dem::PermeabilityResult r;
+  try {
+    if (o.fluid == "pnm") {
+#if POREBENCH_HAVE_PNM_PERMEABILITY
+      r = dempnm::computePermeability(problem);
+#else
+      std::cerr
+          << "error: --fluid pnm: the pore-network permeability (dempnm/Permeability.cpp) is not part of "
+             "this build yet\n";
+      return kExitBadInput;
+#endif
+    } else {
+#if POREBENCH_HAVE_LBM_PERMEABILITY
+      lbm::LbmOptions options;
+      options.resolution = o.resolution;
+      options.threads = o.threads;
+      r = lbm::computePermeability(problem, options);
+#else
+      std::cerr << "error: --fluid lbm: the LBM permeability (lbm/Permeability.cpp) is not part of this "
+                   "build yet\n";
+      return kExitBadInput;
+#endif
+    }
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: permeability (" << o.fluid << ") failed: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  Json j = Json::object();
+  j["permeability_m2"] = r.permeability_m2;
+  j["k_over_d2"] = r.k_over_d2;
+  j["porosity"] = r.porosity;
+  j["pressure_drop_pa"] = r.pressure_drop_pa;
+  j["flow_rate_m3_s"] = r.flow_rate_m3_s;
+  j["force_balance_rel_error"] = r.force_balance_rel_error;
+  j["wall_s"] = r.wall_s;
+  Json components = Json::object();
+  for (const auto& [name, seconds] : r.component_wall_s)
+    components[name] = seconds;
+  j["component_wall_s"] = components;
+  Json diagnostics = Json::object();
+  for (const auto& [name, value] : r.diagnostics)
+    diagnostics[name] = value;
+  j["diagnostics"] = diagnostics;
+  j["fluid"] = o.fluid;
+  const std::string text = j.dump(2) + "\n";
+  std::cout << text;
+  if (!o.json.empty()) {
+    try {
+      writeTextAtomically(o.json, text);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return kExitRunFailed;
+    }
+  }
+  return kExitOk;
+}
+
+} // namespace harness

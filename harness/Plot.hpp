@@ -1,0 +1,64 @@
+// Plot: PNG plots for reports, drawn by matplotlib (Agg) in a separate /usr/bin/python3 process
+// so the C++ side needs no plotting library. makePlot() writes the data and styling of a plot as
+// JSON next to the PNG (outDir/plot-data/<name>.json, kept so a plot can be redrawn or replotted
+// by hand) and runs harness/plots/xy.py on it. Suites with special plots write their own data
+// file and call runPlotScript("<name>.py", ...).
+//
+// Scripts are found in <porebench binary dir>/plots (CMake copies them there) or else in the
+// source tree (POREBENCH_SOURCE_DIR/harness/plots). The interpreter is /usr/bin/python3 unless
+// POREBENCH_PYTHON names another. When python or matplotlib is missing, or the script fails, the
+// plot is not drawn: the returned Plot has an empty png and its caption says why (the report
+// shows that text instead of the image) and a warning goes to stderr; nothing crashes.
+#pragma once
+
+#include "harness/Json.hpp"
+#include "harness/Suite.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace harness {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;
+  std::vector<double> yError; // optional error bars (same size as y)
+  std::string style = "line"; // "line", "scatter", "linepoints", "step", "dashed"
+};
+
+// A horizontal or vertical reference line (a target, a tolerance band edge, a limit).
+struct PlotLine {
+  double value = 0.0;
+  bool vertical = false;
+  std::string label;
+};
+
+struct PlotSpec {
+  std::string name; // file stem: <outDir>/<name>.png; letters, digits, '-', '_'
+  std::string title;
+  std::string xLabel, yLabel; // with units, e.g. "time (s)"
+  bool logX = false, logY = false;
+  std::vector<PlotSeries> series;
+  std::vector<PlotLine> lines;
+  std::string caption; // shown under the plot in the report
+  // Extra points drawn with a distinct marker and annotated (e.g. a Pareto front); optional.
+  std::optional<PlotSeries> highlight;
+};
+
+Json plotSpecToJson(const PlotSpec& spec);
+
+// Draws `spec` into outDir/<name>.png. Never throws for a missing python/matplotlib (see above);
+// throws std::invalid_argument for a malformed spec (bad name, x/y sizes differ).
+Plot makePlot(const PlotSpec& spec, const std::filesystem::path& outDir);
+
+// Runs `/usr/bin/python3 <scripts>/<script> <dataFile> <png>`; returns "" on success, otherwise
+// the reason (interpreter missing, matplotlib missing, the script's error output).
+std::string runPlotScript(const std::string& script, const std::filesystem::path& dataFile,
+                          const std::filesystem::path& png);
+
+std::filesystem::path plotScriptDir();
+std::string pythonInterpreter();
+
+} // namespace harness

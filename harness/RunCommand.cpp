@@ -1,0 +1,132 @@
+// RunCommand: `porebench run SCENE.toml [--fluid pnm|lbm] [--out DIR] [--threads N]`.
+// Read and validate the scene and build the simulation first; only then create DIR and write
+// result.h5/.xdmf (samples), particles.csv (final state) and summary.json (one case).
+#include "harness/Builder.hpp"
+#include "harness/Commands.hpp"
+#include "harness/Output.hpp"
+#include "harness/OutputParticles.hpp"
+#include "harness/Progress.hpp"
+#include "harness/SceneReader.hpp"
+
+#include <H5Cpp.h>
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <cmath>
+#include <iostream>
+
+namespace harness {
+
+namespace fs = std::filesystem;
+
+int applyThreads(int requested) {
+  if (requested > 0)
+    omp_set_num_threads(requested);
+  return omp_get_max_threads();
+}
+
+namespace {
+
+std::size_t stepsFor(double seconds, double dt) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(seconds / dt)));
+}
+
+} // namespace
+
+int runCommand(const RunCommandOptions& o) {
+  const int threads = applyThreads(o.threads);
+  dem::Scene scene;
+  std::unique_ptr<dem::Simulation> sim;
+  try {
+    SceneReadOptions readOptions;
+    readOptions.fluidOverride = o.fluid;
+    scene = readScene(o.scene, readOptions);
+    sim = buildSimulation(scene, BuildOptions{o.threads});
+  } catch (const SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << o.scene.string() << ": the DEM engine rejects this scene: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  const fs::path outDir = o.outDir.empty() ? fs::path("out") / o.scene.stem() : o.outDir;
+  const Stopwatch clock;
+  try {
+    fs::create_directories(outDir);
+    const double dt = sim->timeStep();
+    double settleWall = 0.0;
+    if (scene.settling) {
+      const Stopwatch settleClock;
+      const std::size_t n = stepsFor(scene.settling->duration, dt);
+      Progress progress("settling", n);
+      for (std::size_t k = 1; k <= n; ++k) {
+        sim->step();
+        if ((k & 63) == 0)
+          progress.update(k, sim->time());
+      }
+      progress.finish();
+      settleWall = settleClock.wallSeconds();
+    }
+    const std::string fluid = attachFluidModel(scene, *sim);
+
+    std::unique_ptr<ParticleResultWriter> writer;
+    if (scene.output.hdf5) {
+      writer = std::make_unique<ParticleResultWriter>(outDir, scene);
+      writer->sample(*sim);
+    }
+    const std::size_t n = stepsFor(scene.run.duration, dt);
+    const std::size_t every =
+        scene.run.outputInterval > 0.0 ? stepsFor(scene.run.outputInterval, dt) : n; // final state only
+    const Stopwatch runClock;
+    Progress progress("run", n);
+    for (std::size_t k = 1; k <= n; ++k) {
+      sim->step();
+      if (writer && (k % every == 0 || k == n))
+        writer->sample(*sim);
+      if ((k & 63) == 0)
+        progress.update(k, sim->time());
+    }
+    progress.finish();
+    const double runWall = runClock.wallSeconds();
+    if (writer)
+      writer->finish();
+    if (scene.output.csv)
+      writeParticlesCsv(outDir / "particles.csv", *sim);
+
+    CaseResult c;
+    c.name = o.scene.stem().string();
+    c.method = fluid.empty() ? "dem" : "dem-" + fluid;
+    c.params = {{"particles", static_cast<double>(sim->size())},
+                {"time_step_s", dt},
+                {"duration_s", scene.run.duration},
+                {"settle_time_s", scene.settling ? scene.settling->duration : 0.0},
+                {"steps", static_cast<double>(n)}};
+    c.metrics = {{"kinetic_energy_j", sim->kineticEnergy()},
+                 {"contacts", static_cast<double>(sim->contactCount())},
+                 {"max_overlap_fraction", sim->maxOverlapFraction()},
+                 {"steps_per_s", static_cast<double>(n) / runWall},
+                 {"particle_steps_per_s", static_cast<double>(n * sim->size()) / runWall},
+                 {"settle_wall_s", settleWall},
+                 {"output_samples", writer ? static_cast<double>(writer->samples()) : 0.0}};
+    c.effects = sim->activeEffects();
+    for (const auto& [name, seconds] : sim->effectWallSeconds())
+      c.effect_wall_s[name] = seconds;
+    c.wall_s = clock.wallSeconds();
+    c.cpu_s = clock.cpuSeconds();
+    c.peak_rss_mb = peakRssMb();
+    writeSummary(outDir / "summary.json", SummaryHeader{"run", threads}, {c});
+    std::cerr << fmt::format("{}: {} particles, {} steps of {:.3g} s in {:.3g} s wall; wrote {}\n", c.name,
+                             sim->size(), n, dt, c.wall_s, outDir.string());
+    return kExitOk;
+  } catch (const dem::InstabilityError& e) {
+    std::cerr << "error: " << o.scene.string() << ": the run went unstable: " << e.what() << "\n";
+  } catch (const H5::Exception& e) {
+    std::cerr << "error: HDF5: " << e.getDetailMsg() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << o.scene.string() << ": " << e.what() << "\n";
+  }
+  return kExitRunFailed;
+}
+
+} // namespace harness

@@ -1,0 +1,99 @@
+// porebench: the command line of the DEM-PNM / DEM-LBM validation and benchmarking harness.
+//
+// Sample runs (from the repository root, after `cmake --build --preset release`):
+//   build/release/harness/porebench run cases/restitution_drop.toml --out out/drop
+//   build/release/harness/porebench run cases/settling_bed.toml --threads 2      (* about a minute)
+//   build/release/harness/porebench suite quick --out report-quick             (the README's first command)
+//   build/release/harness/porebench suite all --quick
+//   build/release/harness/porebench permeability --packing bed.csv --box 0,0,0,0.01,0.01,0.01 --periodic x,y
+//        --axis z --fluid pnm --json k.json
+// Exit codes: 0 ok, 1 the run failed, 2 bad input (nothing written), 4 --strict and a case failed.
+#include "harness/Commands.hpp"
+#include "harness/FluidRegistry.hpp"
+#include "harness/Output.hpp"
+#include "harness/Suite.hpp"
+
+#include <CLI/CLI.hpp>
+#include <H5Cpp.h>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  H5::Exception::dontPrint();
+  std::string commandLine;
+  for (int i = 0; i < argc; ++i)
+    commandLine += (i ? " " : "") + std::string(argv[i]);
+
+  CLI::App app{"porebench " + harness::porebenchVersion() + " (git " + harness::gitSha() +
+               "): validation and benchmarking of DEM-PNM and DEM-LBM particle-fluid simulation"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version",
+                       "porebench " + harness::porebenchVersion() + " (git " + harness::gitSha() + ")");
+
+  harness::RunCommandOptions run;
+  std::string runFluid;
+  auto* runCmd =
+      app.add_subcommand("run", "run one scene (TOML, see cases/README.md); writes DIR/summary.json, "
+                                "result.h5 + result.xdmf, particles.csv");
+  runCmd->add_option("scene", run.scene, "scene file SCENE.toml")->required()->check(CLI::ExistingFile);
+  runCmd->add_option("--fluid", runFluid, "fluid model, replacing the scene's [fluid] model (pnm|lbm)");
+  runCmd->add_option("--out", run.outDir, "output folder (default out/<scene name>)");
+  runCmd->add_option("--threads", run.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::NonNegativeNumber);
+
+  harness::PermeabilityCommandOptions perm;
+  auto* permCmd =
+      app.add_subcommand("permeability", "permeability of a fixed sphere packing (Darcy k = mu U_s / "
+                                         "|grad p|); prints and writes JSON");
+  permCmd->add_option("--packing", perm.packing, "sphere packing CSV, header x,y,z,r (m)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  permCmd->add_option("--box", perm.box, "box corners x0,y0,z0,x1,y1,z1 (m)")->required();
+  permCmd->add_option("--axis", perm.axis, "flow axis")->check(CLI::IsMember({"x", "y", "z"}));
+  permCmd->add_option("--periodic", perm.periodic, "periodic axes, e.g. x,y (default none)");
+  permCmd->add_option("--fluid", perm.fluid, "method")->check(CLI::IsMember({"pnm", "lbm"}));
+  permCmd->add_option("--resolution", perm.resolution, "LBM cells per mean sphere diameter")
+      ->check(CLI::PositiveNumber);
+  permCmd->add_option("--viscosity", perm.viscosity, "fluid dynamic viscosity (Pa s)")
+      ->check(CLI::PositiveNumber);
+  permCmd->add_option("--density", perm.density, "fluid density (kg/m^3)")->check(CLI::PositiveNumber);
+  permCmd->add_option("--json", perm.json, "also write the result to this JSON file");
+  permCmd->add_option("--threads", perm.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
+
+  harness::SuiteCommandOptions suite;
+  std::string suiteNames;
+  for (const auto& [name, factory] : harness::suiteRegistry())
+    suiteNames += (suiteNames.empty() ? "" : ", ") + name;
+  auto* suiteCmd =
+      app.add_subcommand("suite", "run a validation suite and write DIR/summary.json, results.h5, "
+                                  "report.md, report.html (suites: " +
+                                      suiteNames + ")");
+  suiteCmd->add_option("name", suite.name, "suite name: " + suiteNames)->required();
+  suiteCmd->add_flag("--quick", suite.quick, "the quick version (minutes, what CI runs)");
+  suiteCmd->add_option("--out", suite.outDir, "output folder (default report-<name>)");
+  suiteCmd->add_option("--threads", suite.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
+  suiteCmd->add_flag("--strict", suite.strict, "exit with code 4 if any case fails");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return harness::kExitBadInput;
+  }
+
+  if (runCmd->parsed()) {
+    if (!runFluid.empty())
+      run.fluid = runFluid;
+    return harness::runCommand(run);
+  }
+  if (permCmd->parsed())
+    return harness::permeabilityCommand(perm);
+  suite.commandLine = commandLine;
+  return harness::suiteCommand(suite);
+}

@@ -1,0 +1,15 @@
+// Suites: factory functions of every suite, for the table in harness/SuiteRegistry.cpp.
+// Add one declaration per suite (its .cpp in harness/suites/ is globbed by CMake).
+#pragma once
+
+#include <memory>
+
+#include "harness/Suite.hpp"
+
+namespace harness {
+
+std::unique_ptr<Suite> makeQuickSuite(); // "quick": every part's --quick cases (quickSuiteParts())
+std::unique_ptr<Suite> makeAllSuite(); // "all": every registered suite
+std::unique_ptr<Suite> makeDemSuite(); // "dem": restitution, Hertz contact duration, settling bed
+
+} // namespace harness
