@@ -9,4 +9,5 @@ add_library(porebench_dem STATIC
 )
 target_include_directories(porebench_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(porebench_dem PUBLIC OpenMP::OpenMP_CXX PRIVATE porebench_options)
-target_compile_options(porebench_dem PRIVATE $<$<CONFIG:Release>:-O3>)
+# -fno-math-errno lets sqrt compile to one instruction (no errno branch); results are unchanged.
+target_compile_options(porebench_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno)

@@ -28,6 +28,7 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace dem {
 
@@ -57,6 +58,12 @@ const char* axisName(int k) {
 
 struct Simulation::Impl {
   using PassFn = void (Impl::*)();
+  // Per list entry, computed at each build (they depend only on the pair and dt).
+  struct EntryConstants {
+    double rStar;      // R_i R_j / (R_i + R_j)
+    double mStar;      // 1 / (1/m_i + 1/m_j)
+    double rollingCap; // 1 / (dt (1/I_i + 1/I_j)): rolling torque per |w| that stops w in one step
+  };
 
   Scene scene;
   SimulationOptions options;
@@ -94,11 +101,17 @@ struct Simulation::Impl {
   Vec3 gridLo, cellEdge;
   std::array<Vec3, 27> shiftTable{};
   std::vector<int> cellOf, cellStart, order, scratchIdx;
+  // Scratch arrays for the reordering, one per element type (swapped with the reordered array).
+  std::tuple<std::vector<Vec3>, std::vector<double>, std::vector<int>, std::vector<std::uint32_t>>
+      permuteScratch;
 
   // Half neighbour list (CSR) and contact history.
   std::vector<std::uint32_t> nbrStart, nbrJ, oldStart, oldJ;
   std::vector<std::uint8_t> nbrShift;
   std::vector<Vec3> history, oldHistory, wallHistory; // wallHistory[i * walls + k]
+  std::vector<EntryConstants> entryConstants;
+  std::vector<std::uint32_t> candidates; // per-thread scratch of the pair kernel
+  std::size_t candidateStride = 0;
   std::vector<std::size_t> threadBegin;
   std::vector<std::vector<Vec3>> bufferF, bufferT;
 
@@ -140,7 +153,9 @@ struct Simulation::Impl {
   [[noreturn]] void throwNonFinite();
   void refreshCache() const;
 
+  template <class Body> void forEachRange(Body&& body);
   template <bool Gravity, bool External> void startKernel();
+  void finishKick();
   template <bool Friction, bool Rolling, bool Vdw> void pairKernel();
   template <bool Friction, bool Rolling, bool Vdw> void wallKernel();
   template <bool Friction, bool Rolling, bool Vdw>
@@ -386,9 +401,12 @@ void Simulation::Impl::wrapAndSort() {
   for (std::size_t i = 0; i < n; ++i)
     order[static_cast<std::size_t>(scratchIdx[static_cast<std::size_t>(cellOf[i])]++)] = static_cast<int>(i);
   const auto permute = [&](auto& a) {
-    auto tmp = a;
+    using T = typename std::decay_t<decltype(a)>::value_type;
+    auto& tmp = std::get<std::vector<T>>(permuteScratch);
+    tmp.resize(n);
     for (std::size_t i = 0; i < n; ++i)
-      a[i] = tmp[static_cast<std::size_t>(order[i])];
+      tmp[i] = a[static_cast<std::size_t>(order[i])];
+    a.swap(tmp);
   };
   permute(x);
   permute(v);
@@ -428,50 +446,69 @@ void Simulation::Impl::buildList() {
   static constexpr int stencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
                                          {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
                                          {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
-  for (std::size_t i = 0; i < n; ++i) {
-    const int c = cellOf[i];
-    const int cz = c % cells[2], cy = (c / cells[2]) % cells[1], cx = c / (cells[2] * cells[1]);
-    const Vec3 xi = x[i];
-    const bool iFixed = invMass[i] == 0.0;
-    for (int j = static_cast<int>(i) + 1; j < cellStart[static_cast<std::size_t>(c) + 1]; ++j) {
-      if (iFixed && invMass[static_cast<std::size_t>(j)] == 0.0)
-        continue;
-      if (norm2(x[static_cast<std::size_t>(j)] - xi) < cut2) {
-        nbrJ.push_back(static_cast<std::uint32_t>(j));
-        nbrShift.push_back(13);
-      }
-    }
-    for (const auto& s : stencil) {
-      int q[3] = {cx + s[0], cy + s[1], cz + s[2]};
-      int code[3] = {1, 1, 1};
-      bool inside = true;
-      for (int k = 0; k < 3; ++k) {
-        if (q[k] < 0 || q[k] >= cells[k]) {
-          if (!periodic[k]) {
-            inside = false;
-            break;
-          }
-          // Neighbour across the periodic face: its image sits one box length away.
-          code[k] = q[k] < 0 ? 0 : 2;
-          q[k] = q[k] < 0 ? q[k] + cells[k] : q[k] - cells[k];
-        }
-      }
-      if (!inside)
-        continue;
-      const std::uint8_t sc = static_cast<std::uint8_t>(code[0] * 9 + code[1] * 3 + code[2]);
-      const Vec3 shift = shiftTable[sc];
-      const std::size_t qc = static_cast<std::size_t>((q[0] * cells[1] + q[1]) * cells[2] + q[2]);
-      for (int j = cellStart[qc]; j < cellStart[qc + 1]; ++j) {
-        if (iFixed && invMass[static_cast<std::size_t>(j)] == 0.0)
+  // Cells in order; particles are sorted by cell, so cell c holds slots [cellStart[c], cellStart[c+1]).
+  struct Neighbour {
+    int first, last;
+    Vec3 shift;
+    std::uint8_t code;
+  };
+  std::array<Neighbour, 13> around{};
+  for (int cx = 0; cx < cells[0]; ++cx)
+    for (int cy = 0; cy < cells[1]; ++cy)
+      for (int cz = 0; cz < cells[2]; ++cz) {
+        const std::size_t c = static_cast<std::size_t>((cx * cells[1] + cy) * cells[2] + cz);
+        const int first = cellStart[c], last = cellStart[c + 1];
+        if (first == last)
           continue;
-        if (norm2(x[static_cast<std::size_t>(j)] + shift - xi) < cut2) {
-          nbrJ.push_back(static_cast<std::uint32_t>(j));
-          nbrShift.push_back(sc);
+        int count = 0;
+        for (const auto& s : stencil) {
+          int q[3] = {cx + s[0], cy + s[1], cz + s[2]};
+          int code[3] = {1, 1, 1};
+          bool inside = true;
+          for (int k = 0; k < 3; ++k) {
+            if (q[k] < 0 || q[k] >= cells[k]) {
+              if (!periodic[k]) {
+                inside = false;
+                break;
+              }
+              // Neighbour across the periodic face: its image sits one box length away.
+              code[k] = q[k] < 0 ? 0 : 2;
+              q[k] = q[k] < 0 ? q[k] + cells[k] : q[k] - cells[k];
+            }
+          }
+          if (!inside)
+            continue;
+          const std::size_t qc = static_cast<std::size_t>((q[0] * cells[1] + q[1]) * cells[2] + q[2]);
+          if (cellStart[qc] == cellStart[qc + 1])
+            continue;
+          const std::uint8_t sc = static_cast<std::uint8_t>(code[0] * 9 + code[1] * 3 + code[2]);
+          around[static_cast<std::size_t>(count++)] = {cellStart[qc], cellStart[qc + 1], shiftTable[sc], sc};
+        }
+        for (int i = first; i < last; ++i) {
+          const std::size_t iu = static_cast<std::size_t>(i);
+          const Vec3 xi = x[iu];
+          const bool iFixed = invMass[iu] == 0.0;
+          for (int j = i + 1; j < last; ++j) {
+            const std::size_t ju = static_cast<std::size_t>(j);
+            if (norm2(x[ju] - xi) < cut2 && !(iFixed && invMass[ju] == 0.0)) {
+              nbrJ.push_back(static_cast<std::uint32_t>(j));
+              nbrShift.push_back(13);
+            }
+          }
+          for (int a = 0; a < count; ++a) {
+            const Neighbour& nb = around[static_cast<std::size_t>(a)];
+            const Vec3 xis = xi - nb.shift;
+            for (int j = nb.first; j < nb.last; ++j) {
+              const std::size_t ju = static_cast<std::size_t>(j);
+              if (norm2(x[ju] - xis) < cut2 && !(iFixed && invMass[ju] == 0.0)) {
+                nbrJ.push_back(static_cast<std::uint32_t>(j));
+                nbrShift.push_back(nb.code);
+              }
+            }
+          }
+          nbrStart[iu + 1] = static_cast<std::uint32_t>(nbrJ.size());
         }
       }
-    }
-    nbrStart[i + 1] = static_cast<std::uint32_t>(nbrJ.size());
-  }
   if (keepHistory) {
     // Carry the tangential springs over: a pair may now be listed under the other particle
     // (then the spring, defined as the displacement of j relative to i, changes sign).
@@ -498,6 +535,18 @@ void Simulation::Impl::buildList() {
       }
     }
   }
+  entryConstants.resize(nbrJ.size());
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    longest = std::max<std::size_t>(longest, nbrStart[i + 1] - nbrStart[i]);
+    for (std::uint32_t k = nbrStart[i]; k < nbrStart[i + 1]; ++k) {
+      const std::size_t j = nbrJ[k];
+      entryConstants[k] = {r[i] * r[j] / (r[i] + r[j]), 1.0 / (invMass[i] + invMass[j]),
+                           1.0 / (dt * (invInertia[i] + invInertia[j]))};
+    }
+  }
+  candidateStride = longest + 8;
+  candidates.resize(candidateStride * static_cast<std::size_t>(threads));
   // Balance threads by pair count.
   threadBegin.assign(static_cast<std::size_t>(threads) + 1, n);
   threadBegin[0] = 0;
@@ -521,44 +570,99 @@ void Simulation::Impl::rebuild() {
   ++version;
 }
 
+template <class Body> void Simulation::Impl::forEachRange(Body&& body) {
+  if (threads == 1) {
+    body(0, std::size_t{0}, n);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t th = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t nt = static_cast<std::size_t>(threads);
+    body(th, n * th / nt, n * (th + 1) / nt);
+  }
+}
+
 template <bool Gravity, bool External> void Simulation::Impl::startKernel() {
   // First half of velocity-Verlet: half kick with the old forces, drift, then the force arrays
   // start from the body forces (gravity, external) of the new step.
-  const double h = 0.5 * dt;
-  double maxD2 = maxDisplacement2, check = 0.0;
-  const Vec3 g = gravity;
-#pragma omp parallel for if (threads > 1) num_threads(threads) reduction(max : maxD2) reduction(+ : check)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += f[i] * (invMass[i] * h);
-    w[i] += t[i] * (invInertia[i] * h);
-    x[i] += v[i] * dt;
-    const double d2 = norm2(x[i] - xBuild[i]);
-    maxD2 = std::max(maxD2, d2);
-    check += d2 + norm2(w[i]);
-    Vec3 fi{}, ti{};
-    if constexpr (Gravity)
-      fi = g * mass[i];
-    if constexpr (External) {
-      fi += externalF[id[i]];
-      ti = externalT[id[i]];
+  std::array<double, 64> maxD2{}, check{};
+  forEachRange([&](std::size_t th, std::size_t begin, std::size_t end) {
+    const double h = 0.5 * dt, step = dt;
+    const Vec3 g = gravity;
+    Vec3* xs = x.data();
+    Vec3* vs = v.data();
+    Vec3* ws = w.data();
+    Vec3* fs = f.data();
+    Vec3* ts = t.data();
+    const Vec3* xb = xBuild.data();
+    const double* im = invMass.data();
+    const double* ii = invInertia.data();
+    const double* ms = mass.data();
+    const std::uint32_t* ids = id.data();
+    const Vec3* ef = externalF.data();
+    const Vec3* et = externalT.data();
+    double localMax = 0.0, localCheck = 0.0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3 vi = vs[i] + fs[i] * (im[i] * h);
+      const Vec3 wi = ws[i] + ts[i] * (ii[i] * h);
+      const Vec3 xi = xs[i] + vi * step;
+      vs[i] = vi;
+      ws[i] = wi;
+      xs[i] = xi;
+      const double d2 = norm2(xi - xb[i]);
+      localMax = std::max(localMax, d2);
+      localCheck += d2 + norm2(wi);
+      Vec3 fi{}, ti{};
+      if constexpr (Gravity)
+        fi = g * ms[i];
+      if constexpr (External) {
+        fi += ef[ids[i]];
+        ti = et[ids[i]];
+      }
+      fs[i] = fi;
+      ts[i] = ti;
     }
-    f[i] = fi;
-    t[i] = ti;
+    maxD2[th * 8] = localMax;
+    check[th * 8] = localCheck;
+  });
+  double total = 0.0;
+  for (int th = 0; th < threads; ++th) {
+    maxDisplacement2 = std::max(maxDisplacement2, maxD2[static_cast<std::size_t>(th) * 8]);
+    total += check[static_cast<std::size_t>(th) * 8];
   }
-  maxDisplacement2 = maxD2;
-  if (!std::isfinite(check))
+  if (!std::isfinite(total))
     throwNonFinite();
+}
+
+void Simulation::Impl::finishKick() {
+  forEachRange([&](std::size_t, std::size_t begin, std::size_t end) {
+    const double h = 0.5 * dt;
+    Vec3* vs = v.data();
+    Vec3* ws = w.data();
+    const Vec3* fs = f.data();
+    const Vec3* ts = t.data();
+    const double* im = invMass.data();
+    const double* ii = invInertia.data();
+    for (std::size_t i = begin; i < end; ++i) {
+      vs[i] += fs[i] * (im[i] * h);
+      ws[i] += ts[i] * (ii[i] * h);
+    }
+  });
 }
 
 template <bool Friction, bool Rolling, bool Vdw>
 void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut, Vec3* tOut,
-                                 std::size_t& nContacts, double& worst) {
+                                 std::size_t& contactsOut, double& worstOut) {
+  std::size_t nContacts = 0;
+  double worst = -std::numeric_limits<double>::infinity();
+  const double hamakerC = hamaker, hMinC = hMin;
+  const int nMat = nMaterials;
+  const Vec3* shiftOf = shiftTable.data();
   const Vec3* xs = x.data();
   const Vec3* vs = v.data();
   const Vec3* ws = w.data();
   const double* rs = r.data();
-  const double* im = invMass.data();
-  const double* ii = invInertia.data();
   const int* mat = material.data();
   const MaterialPair* table = pairTable.data();
   const std::uint32_t* start = nbrStart.data();
@@ -567,37 +671,48 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
   Vec3* hist = Friction ? history.data() : nullptr;
   const double step = dt;
   const double reachExtra = Vdw ? hCut : 0.0;
+  const EntryConstants* constants = entryConstants.data();
+  std::uint32_t* cand = candidates.data() + candidateStride * static_cast<std::size_t>(omp_get_thread_num());
   for (std::size_t i = begin; i < end; ++i) {
     const Vec3 xi = xs[i], vi = vs[i], wi = ws[i];
-    const double ri = rs[i], imi = im[i], iii = ii[i];
-    const MaterialPair* row = table + mat[i] * nMaterials;
+    const double ri = rs[i];
+    const MaterialPair* row = table + mat[i] * nMat;
     Vec3 fi{}, ti{};
+    // Pass 1 (branch-free): select the entries within reach; springs of the others are reset.
+    std::uint32_t m = 0;
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = js[k];
-      const Vec3 d = xs[j] + shiftTable[shifts[k]] - xi; // from i to j
+      const Vec3 d = xs[j] + shiftOf[shifts[k]] - xi;
+      const double reach = ri + rs[j] + reachExtra;
+      const bool near = norm2(d) < reach * reach;
+      cand[m] = k;
+      m += near ? 1u : 0u;
+      if constexpr (Friction)
+        hist[k] = hist[k] * (near ? 1.0 : 0.0);
+    }
+    // Pass 2: the interacting pairs.
+    for (std::uint32_t c = 0; c < m; ++c) {
+      const std::uint32_t k = cand[c];
+      const std::uint32_t j = js[k];
+      const Vec3 d = xs[j] + shiftOf[shifts[k]] - xi; // from i to j
       const double d2 = norm2(d);
       const double rj = rs[j];
       const double rsum = ri + rj;
-      const double reach = rsum + reachExtra;
-      if (d2 >= reach * reach) {
-        if constexpr (Friction)
-          hist[k] = Vec3{};
-        continue;
-      }
       const double dist = std::sqrt(d2);
       const Vec3 nrm = d * (1.0 / dist);
       const double overlap = rsum - dist;
       Vec3 force{}; // on i
       if constexpr (Vdw) {
         // Paper Eq. 3 with h clamped at h_min (h = h_min in contact); attractive, along +n for i.
-        force = nrm * vanDerWaalsSphereSphere(hamaker, ri, rj, std::max(-overlap, hMin));
+        force = nrm * vanDerWaalsSphereSphere(hamakerC, ri, rj, std::max(-overlap, hMinC));
       }
       if (overlap > 0.0) {
         ++nContacts;
         worst = std::max(worst, overlap / std::min(ri, rj));
         const MaterialPair& mp = row[mat[j]];
-        const double rStar = ri * rj / rsum;
-        const double mStar = 1.0 / (imi + im[j]);
+        const EntryConstants& ec = constants[k];
+        const double rStar = ec.rStar;
+        const double mStar = ec.mStar;
         const double sq = std::sqrt(rStar * overlap); // sqrt(R* delta)
         const double sqm = std::sqrt(mStar * sq);
         // Relative velocity of j with respect to i at the contact point.
@@ -629,7 +744,7 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
           Vec3 wr = wi - ws[j];
           wr -= nrm * dot(wr, nrm);
           const double wMag = std::sqrt(norm2(wr));
-          const double cap = 1.0 / (step * (iii + ii[j]));
+          const double cap = ec.rollingCap;
           const double c = std::min(mp.rollingFriction * rStar * absFn / std::max(wMag, 1e-300), cap);
           const Vec3 m = wr * c;
           ti -= m;
@@ -644,6 +759,8 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
     fOut[i] += fi;
     tOut[i] += ti;
   }
+  contactsOut += nContacts;
+  worstOut = std::max(worstOut, worst);
 }
 
 template <bool Friction, bool Rolling, bool Vdw> void Simulation::Impl::pairKernel() {
@@ -678,72 +795,95 @@ template <bool Friction, bool Rolling, bool Vdw> void Simulation::Impl::pairKern
 }
 
 template <bool Friction, bool Rolling, bool Vdw> void Simulation::Impl::wallKernel() {
-  const std::size_t nw = wallPoint.size();
-  std::size_t nContacts = 0;
-  double worst = maxOverlap;
-  const double reachExtra = Vdw ? hCut : 0.0;
-#pragma omp parallel for if (threads > 1) num_threads(threads) reduction(+ : nContacts) reduction(max : worst)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (invMass[i] == 0.0)
-      continue; // fixed particles do not touch walls
-    const double ri = r[i];
+  std::array<std::size_t, 64> nContacts{};
+  std::array<double, 64> worst{};
+  worst.fill(-std::numeric_limits<double>::infinity());
+  forEachRange([&](std::size_t th, std::size_t begin, std::size_t end) {
+    const std::size_t nw = wallPoint.size();
+    const double reachExtra = Vdw ? hCut : 0.0;
+    const double step = dt;
+    const Vec3* xs = x.data();
+    const Vec3* vs = v.data();
+    const Vec3* ws = w.data();
+    Vec3* fs = f.data();
+    Vec3* ts = t.data();
+    const double* rs = r.data();
+    const double* im = invMass.data();
+    const double* ii = invInertia.data();
+    const double* ms = mass.data();
+    const int* mat = material.data();
+    Vec3* hist = Friction ? wallHistory.data() : nullptr;
+    std::size_t localContacts = 0;
+    double localWorst = -std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < nw; ++k) {
-      const Vec3 nw_k = wallNormal[k];
-      const double s = dot(x[i] - wallPoint[k], nw_k); // centre height above the wall
-      if (s >= ri + reachExtra) {
-        if constexpr (Friction)
-          wallHistory[i * nw + k] = Vec3{};
-        continue;
-      }
-      const Vec3 nrm = -nw_k; // from the particle towards the wall
-      const double overlap = ri - s;
-      Vec3 force{};
-      if constexpr (Vdw)
-        force = nrm * vanDerWaalsSpherePlane(hamaker, ri, std::max(-overlap, hMin));
-      if (overlap > 0.0) {
-        ++nContacts;
-        worst = std::max(worst, overlap / ri);
-        const MaterialPair& mp =
-            wallTable[k * static_cast<std::size_t>(nMaterials) + static_cast<std::size_t>(material[i])];
-        const double sq = std::sqrt(ri * overlap);       // R* = R_i against a plane
-        const double sqm = std::sqrt(mass[i] * sq);      // m* = m_i
-        const Vec3 vrel = -v[i] - cross(w[i] * ri, nrm); // wall at rest
-        const double vn = dot(vrel, nrm);
-        const double fn = mp.hertz43E * sq * overlap - mp.normalDamping * sqm * vn;
-        force -= nrm * fn;
-        const double absFn = std::max(fn, 0.0); // no friction from the tensile damping tail
-        if constexpr (Friction) {
-          const Vec3 vt = vrel - nrm * vn;
-          Vec3& spring = wallHistory[i * nw + k];
-          spring -= nrm * dot(spring, nrm);
-          spring += vt * dt;
-          const double kt = mp.shear8G * sq;
-          Vec3 ft = spring * kt + vt * (mp.tangentialDamping * sqm);
-          const double fMax = mp.slidingFriction * absFn;
-          const double fs2 = norm2(spring) * kt * kt;
-          if (fs2 > fMax * fMax) {
-            spring *= fMax / std::sqrt(fs2);
-            ft = spring * kt;
+      const Vec3 nwk = wallNormal[k], pk = wallPoint[k];
+      const Vec3 nrm = -nwk; // from the particle towards the wall
+      const MaterialPair* row = wallTable.data() + k * static_cast<std::size_t>(nMaterials);
+      for (std::size_t i = begin; i < end; ++i) {
+        const double ri = rs[i];
+        const double s = dot(xs[i] - pk, nwk); // centre height above the wall
+        if (s >= ri + reachExtra || im[i] == 0.0) {
+          // Out of reach (or fixed: fixed particles do not touch walls).
+          if constexpr (Friction)
+            hist[i * nw + k] = Vec3{};
+          continue;
+        }
+        const double overlap = ri - s;
+        Vec3 force{};
+        if constexpr (Vdw)
+          force = nrm * vanDerWaalsSpherePlane(hamaker, ri, std::max(-overlap, hMin));
+        if (overlap > 0.0) {
+          ++localContacts;
+          localWorst = std::max(localWorst, overlap / ri);
+          const MaterialPair& mp = row[mat[i]];
+          const double sq = std::sqrt(ri * overlap); // R* = R_i against a plane
+          const double sqm = std::sqrt(ms[i] * sq);  // m* = m_i
+          const Vec3 vi = vs[i], wi = ws[i];
+          const Vec3 vrel = -vi - cross(wi * ri, nrm); // wall at rest
+          const double vn = dot(vrel, nrm);
+          const double fn = mp.hertz43E * sq * overlap - mp.normalDamping * sqm * vn;
+          force -= nrm * fn;
+          const double absFn = std::max(fn, 0.0); // no friction from the tensile damping tail
+          Vec3 torque{};
+          if constexpr (Friction) {
+            const Vec3 vt = vrel - nrm * vn;
+            Vec3 spring = hist[i * nw + k];
+            spring -= nrm * dot(spring, nrm);
+            spring += vt * step;
+            const double kt = mp.shear8G * sq;
+            Vec3 ft = spring * kt + vt * (mp.tangentialDamping * sqm);
+            const double fMax = mp.slidingFriction * absFn;
+            const double fs2 = norm2(spring) * kt * kt;
+            if (fs2 > fMax * fMax) {
+              spring *= fMax / std::sqrt(fs2);
+              ft = spring * kt;
+            }
+            hist[i * nw + k] = spring;
+            force += ft;
+            torque = cross(nrm, ft) * ri;
           }
-          force += ft;
-          t[i] += cross(nrm, ft) * ri;
+          if constexpr (Rolling) {
+            Vec3 wr = wi;
+            wr -= nrm * dot(wr, nrm);
+            const double wMag = std::sqrt(norm2(wr));
+            const double cap = 1.0 / (step * ii[i]);
+            const double c = std::min(mp.rollingFriction * ri * absFn / std::max(wMag, 1e-300), cap);
+            torque -= wr * c;
+          }
+          ts[i] += torque;
+        } else if constexpr (Friction) {
+          hist[i * nw + k] = Vec3{};
         }
-        if constexpr (Rolling) {
-          Vec3 wr = w[i];
-          wr -= nrm * dot(wr, nrm);
-          const double wMag = std::sqrt(norm2(wr));
-          const double cap = 1.0 / (dt * invInertia[i]);
-          const double c = std::min(mp.rollingFriction * ri * absFn / std::max(wMag, 1e-300), cap);
-          t[i] -= wr * c;
-        }
-      } else if constexpr (Friction) {
-        wallHistory[i * nw + k] = Vec3{};
+        fs[i] += force;
       }
-      f[i] += force;
     }
+    nContacts[th * 8] = localContacts;
+    worst[th * 8] = localWorst;
+  });
+  for (int th = 0; th < threads; ++th) {
+    contacts += nContacts[static_cast<std::size_t>(th) * 8];
+    maxOverlap = std::max(maxOverlap, worst[static_cast<std::size_t>(th) * 8]);
   }
-  contacts += nContacts;
-  maxOverlap = worst;
 }
 
 void Simulation::Impl::computeForces() {
@@ -780,12 +920,7 @@ void Simulation::Impl::step() {
   computeForces();
   {
     ScopedTimer timer(wallIntegration);
-    const double h = 0.5 * dt;
-#pragma omp parallel for if (threads > 1) num_threads(threads)
-    for (std::size_t i = 0; i < n; ++i) {
-      v[i] += f[i] * (invMass[i] * h);
-      w[i] += t[i] * (invInertia[i] * h);
-    }
+    finishKick();
   }
   time += dt;
   ++steps;

@@ -39,7 +39,7 @@ namespace dem {
 struct SimulationOptions {
   // Verlet skin as a fraction of the largest radius: the neighbour list is rebuilt only when a
   // particle has moved more than half the skin since the last build.
-  double skinFraction = 0.1;
+  double skinFraction = 0.3;
   // Overlap (delta_n / min(R_i, R_j)) beyond which the run is declared unstable.
   double maxOverlapFraction = 0.05;
   // OpenMP threads for the force loop; 0 = the OpenMP default (OMP_NUM_THREADS). Capped at one
