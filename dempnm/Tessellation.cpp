@@ -91,8 +91,10 @@ Attempt build(const dem::Packing& packing, const std::array<FaceKind, 6>& kinds,
   const std::size_t n = packing.size();
   t.sites.reserve(n * 2 + 6);
   std::array<int, 3> kLo{0, 0, 0}, kHi{0, 0, 0};
+  std::vector<Vec3> wrapped(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3 x = packing.centre[i];
+    Vec3& x = wrapped[i];
+    x = packing.centre[i];
     for (int a = 0; a < 3; ++a) {
       if (packing.periodic[a])
         x[a] = wrapCoordinate(x[a], box.lo[a], size[a]);
@@ -127,12 +129,30 @@ Attempt build(const dem::Packing& packing, const std::array<FaceKind, 6>& kinds,
     t.sites.push_back(s);
   }
 
+  // CGAL sees coordinates scaled by the largest box edge h and rounded to multiples of 2^-40, with
+  // periods rounded the same way, so a ghost image is an exact translate of its particle: the
+  // symbolic perturbation that resolves co-spherical points (SC lattices) then resolves every image
+  // alike, and owned cells and their images have the same combinatorics.
+  const double h = std::max({size.x, size.y, size.z});
+  const double q = 1099511627776.0; // 2^40
+  auto quantise = [&](double v) { return std::nearbyint(v * q) / q; };
+  std::array<double, 3> period{};
+  for (int a = 0; a < 3; ++a)
+    period[a] = quantise(size[a] / h);
   std::vector<std::pair<WPoint, int>> points;
   points.reserve(t.sites.size());
   for (std::size_t i = 0; i < t.sites.size(); ++i) {
     const Site& s = t.sites[i];
-    points.emplace_back(WPoint(K::Point_3(s.position.x, s.position.y, s.position.z), s.radius * s.radius),
-                        static_cast<int>(i));
+    std::array<double, 3> xi{};
+    for (int a = 0; a < 3; ++a) {
+      if (s.particle >= 0) {
+        xi[a] = quantise((wrapped[s.particle][a] - box.lo[a]) / h) + s.shift[a] * period[a];
+      } else {
+        xi[a] = (s.position[a] - box.lo[a]) / h;
+      }
+    }
+    const double w = (s.radius / h) * (s.radius / h);
+    points.emplace_back(WPoint(K::Point_3(xi[0], xi[1], xi[2]), w), static_cast<int>(i));
   }
   Rt rt;
   rt.insert(points.begin(), points.end()); // spatial sort inside
@@ -149,21 +169,39 @@ Attempt build(const dem::Packing& packing, const std::array<FaceKind, 6>& kinds,
   std::unordered_map<CellKey, int, CellKeyHash> owned;
   owned.reserve(rt.number_of_finite_cells());
   std::vector<Rt::Cell_handle> ownedCells;
+  // Image shift of a cell: floor of its particle-vertex centroid in periods, computed as
+  // floorDiv(floor(sum of base coordinates in periods) + sum of vertex shifts, n): the base part is
+  // the same for every image, so exactly one image of each cell is owned.
+  std::vector<std::array<double, 3>> baseFraction(t.sites.size());
+  for (std::size_t i = 0; i < t.sites.size(); ++i)
+    for (int a = 0; a < 3; ++a)
+      baseFraction[i][a] =
+          t.sites[i].particle >= 0 ? (wrapped[t.sites[i].particle][a] - box.lo[a]) / size[a] : 0.0;
   auto imageShift = [&](Rt::Cell_handle c, std::array<int, 3>& tshift) -> bool {
-    Vec3 centroid;
+    std::array<double, 3> frac{0.0, 0.0, 0.0};
+    std::array<int, 3> ksum{0, 0, 0};
     int np = 0;
     for (int k = 0; k < 4; ++k) {
-      const Site& s = t.sites[c->vertex(k)->info()];
-      if (s.particle >= 0) {
-        centroid += s.position;
-        ++np;
+      const int si = c->vertex(k)->info();
+      const Site& s = t.sites[si];
+      if (s.particle < 0)
+        continue;
+      for (int a = 0; a < 3; ++a) {
+        frac[a] += baseFraction[si][a];
+        ksum[a] += s.shift[a];
       }
+      ++np;
     }
     if (np == 0)
       return false;
-    centroid = centroid / np;
-    for (int a = 0; a < 3; ++a)
-      tshift[a] = packing.periodic[a] ? static_cast<int>(std::floor((centroid[a] - box.lo[a]) / size[a])) : 0;
+    for (int a = 0; a < 3; ++a) {
+      if (!packing.periodic[a]) {
+        tshift[a] = 0;
+        continue;
+      }
+      const int num = static_cast<int>(std::floor(frac[a])) + ksum[a];
+      tshift[a] = num >= 0 ? num / np : -((-num + np - 1) / np);
+    }
     return true;
   };
   auto keyOf = [&](Rt::Cell_handle c, const std::array<int, 3>& tshift) {

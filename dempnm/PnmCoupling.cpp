@@ -1,0 +1,250 @@
+// PnmCoupling.cpp: the coupled DEM-PNM exchange (design in PnmCoupling.hpp).
+#include "dempnm/PnmCoupling.hpp"
+
+#include "dempnm/FlowNetwork.hpp"
+#include "reference/rong/rong.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace dempnm {
+namespace {
+
+using dem::Vec3;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Minimum-image difference a - b along the periodic axes of `box`.
+Vec3 minimumImage(Vec3 d, const dem::Box& box, const std::array<bool, 3>& periodic) {
+  const Vec3 l = box.size();
+  for (int k = 0; k < 3; ++k)
+    if (periodic[k])
+      d[k] -= l[k] * std::round(d[k] / l[k]);
+  return d;
+}
+
+} // namespace
+
+PnmCoupling::PnmCoupling(const PnmCouplingOptions& options) : options_(options) {
+  if (!(options.viscosity > 0.0))
+    throw std::invalid_argument("PnmCoupling: viscosity must be > 0 Pa s");
+  if (!(options.fluidTimeStep > 0.0))
+    throw std::invalid_argument("PnmCoupling: fluidTimeStep must be > 0 s");
+  if (!(options.box.volume() > 0.0))
+    throw std::invalid_argument("PnmCoupling: the box must have a positive volume");
+  if (options.periodic[2])
+    throw std::invalid_argument("PnmCoupling: the flow axis z must not be periodic for the network "
+                                "(fixed pressures at the bottom and top faces)");
+  if (options.retessellationFraction < 0.0 || options.largePoreFactor <= 0.0)
+    throw std::invalid_argument("PnmCoupling: retessellationFraction must be >= 0 and largePoreFactor > 0");
+  if (options.network.inertial && !(options.density > 0.0))
+    throw std::invalid_argument("PnmCoupling: the inertial throat term needs a fluid density > 0");
+  pressureDrop_ = options.initialPressureDrop;
+}
+
+PnmCoupling::~PnmCoupling() = default;
+
+void PnmCoupling::addSeconds(const std::string& name, double s) {
+  for (auto& [n, v] : seconds_)
+    if (n == name) {
+      v += s;
+      return;
+    }
+  seconds_.emplace_back(name, s);
+}
+
+void PnmCoupling::rebuild(const dem::ParticleStateView& state) {
+  if (network_)
+    for (const auto& [n, s] : network_->componentSeconds())
+      addSeconds(n, s);
+  dem::PermeabilityProblem problem;
+  problem.packing.box = options_.box;
+  problem.packing.periodic = options_.periodic;
+  problem.packing.centre.assign(state.position.begin(), state.position.end());
+  problem.packing.radius.assign(state.radius.begin(), state.radius.end());
+  problem.axis = 2;
+  problem.viscosity = options_.viscosity;
+  problem.density = options_.density > 0.0 ? options_.density : 1.0;
+  network_ = std::make_unique<FlowNetwork>(problem, options_.network);
+  tessFrame_ = problem.packing.centre;
+  atTess_ = continuous_;
+  porosity_ = network_->porosity();
+  ++tessellations_;
+
+  // Large boundary pores (paper section 2.2): inlet/outlet pores much larger than the interior ones.
+  const Tessellation& tess = network_->tessellation();
+  const NetworkGeometry& geom = network_->geometry();
+  std::vector<char> boundary(tess.pores.size(), 0);
+  std::vector<double> interior;
+  for (std::size_t i = 0; i < tess.pores.size(); ++i) {
+    for (int s : tess.pores[i].site) {
+      const int f = tess.sites[s].face;
+      if (f >= 0 && (tess.faceKind[f] == FaceKind::Inlet || tess.faceKind[f] == FaceKind::Outlet))
+        boundary[i] = 1;
+    }
+    if (!boundary[i])
+      interior.push_back(geom.pores[i].voidVolume);
+  }
+  inLargePore_.assign(state.position.size(), 0);
+  if (options_.boundaryDrag && !interior.empty()) {
+    std::nth_element(interior.begin(), interior.begin() + interior.size() / 2, interior.end());
+    const double limit = options_.largePoreFactor * interior[interior.size() / 2];
+    int large = 0;
+    for (std::size_t i = 0; i < tess.pores.size(); ++i)
+      if (boundary[i] && geom.pores[i].voidVolume > limit) {
+        ++large;
+        for (int s : tess.pores[i].site)
+          if (tess.sites[s].particle >= 0)
+            inLargePore_[tess.sites[s].particle] = 1;
+      }
+    largePoreSum_ += large;
+  }
+}
+
+void PnmCoupling::exchange(const dem::ParticleStateView& state, std::span<Vec3> force,
+                           std::span<Vec3> torque) {
+  const std::size_t n = state.position.size();
+  const double lz = options_.box.size().z;
+  bool crossed = false;
+  if (previous_.empty()) {
+    previous_.assign(state.position.begin(), state.position.end());
+    continuous_ = previous_;
+  }
+  double maxMove2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 raw = state.position[i] - previous_[i];
+    if (std::abs(raw.z) > 0.5 * lz)
+      crossed = true;
+    std::array<bool, 3> wrapAll{true, true, true};
+    continuous_[i] += minimumImage(raw, options_.box, wrapAll);
+    previous_[i] = state.position[i];
+    if (!atTess_.empty()) {
+      const double r = state.radius[i];
+      maxMove2 = std::max(maxMove2, norm2(continuous_[i] - atTess_[i]) / (r * r));
+    }
+  }
+  const double f2 = options_.retessellationFraction * options_.retessellationFraction;
+  if (!network_ || crossed || options_.retessellationFraction == 0.0 || maxMove2 > f2) {
+    rebuild(state);
+  } else {
+    std::vector<Vec3> moved(n);
+    for (std::size_t i = 0; i < n; ++i)
+      moved[i] = tessFrame_[i] + (continuous_[i] - atTess_[i]);
+    network_->updatePositions(moved);
+    ++updates_;
+  }
+
+  // dV_i/dt = sum_j A_ij n_ij . vbar_ij (outward), vbar the mean of the three facet sites.
+  auto t0 = Clock::now();
+  const Tessellation& tess = network_->tessellation();
+  const NetworkGeometry& geom = network_->geometry();
+  volumeRate_.assign(tess.pores.size(), 0.0);
+  for (std::size_t t = 0; t < tess.throats.size(); ++t) {
+    const Throat& th = tess.throats[t];
+    Vec3 vbar;
+    for (int k = 0; k < 3; ++k) {
+      const int p = tess.sites[th.site[k]].particle;
+      if (p >= 0)
+        vbar += state.velocity[p];
+    }
+    vbar = vbar / 3.0;
+    const double rate = geom.throats[t].totalArea * dot(geom.throats[t].normal, vbar);
+    volumeRate_[th.pore[0]] += rate;
+    volumeRate_[th.pore[1]] -= rate;
+  }
+  addSeconds("volume_rate", secondsSince(t0));
+
+  network_->solve(pressureDrop_, volumeRate_);
+  network_->computeForces();
+
+  // Mean particle velocity and the cell-averaged interstitial fluid velocity (lab frame).
+  Vec3 meanV;
+  for (std::size_t i = 0; i < n; ++i)
+    meanV += state.velocity[i] / static_cast<double>(n);
+  const double relative = superficialRelativeVelocity();
+  meanFluidVelocity_ = meanV.z + relative / porosity_;
+
+  t0 = Clock::now();
+  const auto& pf = network_->particleForces();
+  const Vec3 fluidV{meanV.x, meanV.y, meanFluidVelocity_};
+  const double gradient = pressureDrop_ / lz;
+  int boundaryParticles = 0;
+  double fz = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (options_.boundaryDrag && inLargePore_[i]) {
+      // Rong et al. 2013 drag on the interstitial slip w = u_f - v, plus the mean-gradient force.
+      const double d = 2.0 * state.radius[i];
+      const Vec3 w = fluidV - state.velocity[i];
+      const double wn = norm(w);
+      Vec3 f{0.0, 0.0, gradient * M_PI * d * d * d / 6.0};
+      if (wn > 0.0 && options_.density > 0.0) {
+        const double fd = reference::rong::dragForce(porosity_, wn, d, options_.viscosity, options_.density);
+        f += w * (fd / wn);
+      }
+      force[i] = f;
+      ++boundaryParticles;
+    } else {
+      force[i] = pf[i];
+    }
+    torque[i] = Vec3{};
+    fz += force[i].z;
+  }
+  addSeconds("boundary_drag", secondsSince(t0));
+  boundaryParticleSum_ += boundaryParticles;
+  dropRatioSum_ += pressureDrop_ / std::max(options_.initialPressureDrop, 1e-300);
+  lastForceRatio_ = options_.targetForce > 0.0 ? fz / options_.targetForce : 0.0;
+  ++exchanges_;
+
+  if (options_.targetForce > 0.0) {
+    if (!(fz > 0.0) || !std::isfinite(fz))
+      throw std::runtime_error(
+          "PnmCoupling: the particle-fluid force along z is " + std::to_string(fz) +
+          " N at t = " + std::to_string(state.time) +
+          " s; the force-balance control needs it positive (check the pressure drop sign and "
+          "the boundary pores)");
+    pressureDrop_ += options_.forceRelaxation * (pressureDrop_ * options_.targetForce / fz - pressureDrop_);
+  }
+}
+
+double PnmCoupling::superficialRelativeVelocity() const {
+  return network_ ? network_->superficialVelocity() : 0.0;
+}
+
+std::vector<std::pair<std::string, double>> PnmCoupling::componentWallSeconds() const {
+  auto out = seconds_;
+  if (network_)
+    for (const auto& [name, s] : network_->componentSeconds()) {
+      auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == name; });
+      if (it == out.end())
+        out.emplace_back(name, s);
+      else
+        it->second += s;
+    }
+  return out;
+}
+
+std::vector<std::pair<std::string, double>> PnmCoupling::diagnostics() const {
+  const double e = std::max<double>(1.0, static_cast<double>(exchanges_));
+  std::vector<std::pair<std::string, double>> d = {
+      {"exchanges", static_cast<double>(exchanges_)},
+      {"tessellations", static_cast<double>(tessellations_)},
+      {"position_updates", static_cast<double>(updates_)},
+      {"mean_boundary_drag_particles", boundaryParticleSum_ / e},
+      {"mean_large_boundary_pores",
+       largePoreSum_ / std::max<double>(1.0, static_cast<double>(tessellations_))},
+      {"mean_pressure_drop_over_initial", dropRatioSum_ / e},
+      {"last_force_over_target", lastForceRatio_},
+      {"porosity", porosity_},
+  };
+  if (network_)
+    for (const auto& [k, v] : network_->result().diagnostics)
+      d.emplace_back("last_" + k, v);
+  return d;
+}
+
+} // namespace dempnm

@@ -1,0 +1,106 @@
+// PnmCoupling: the pore network as a dem::FluidModel for coupled DEM-PNM dynamics (the paper's
+// Fig. 2: explicit, sequential; issue 5 item 1). Written by the comparison engineer on top of
+// dempnm::FlowNetwork (tessellation, geometry, conductances, CHOLMOD solve, Eqs. 6-7 forces).
+//
+// One exchange (every fluidTimeStep of simulated time; the DEM sub-cycles in between with the
+// forces held constant):
+//  1. Topology. The network is re-tessellated from the current (wrapped) positions when a particle
+//     has moved more than retessellationFraction x its radius since the last tessellation, when a
+//     particle crossed a non-periodic face of the flow axis (it left through the outlet and came
+//     back through the inlet: a topological change), or every exchange if the fraction is 0.
+//     Otherwise FlowNetwork::updatePositions moves the sites with the unwrapped displacement
+//     (geometry, conductances and refactorisation only).
+//  2. Relative velocity (the paper's section 3.1): the particle velocity at a throat is the mean of
+//     its three particles' velocities (wall sites count as 0). The throat flux q_ij of the paper's
+//     Eq. 4-5 is the flux relative to the facet, so the pore mass balance reads
+//       sum_j q_ij = -dV_i/dt,   dV_i/dt = sum_j A_ij n_ij . vbar_ij
+//     (A_ij the whole facet, n_ij outward: the rate of change of the tetrahedron, exact for the
+//     linear interpolation of the vertex velocities; the change of the solid sectors inside the
+//     tetrahedron is neglected). A uniform translation gives dV/dt = 0 (Galilean invariance);
+//     relative motion of neighbours squeezes or opens pores and the resulting pressures resist it.
+//  3. Pressure solve with the paper's Eq. 5 (optionally with the inertial term), forces Eqs. 6-7.
+//  4. Large boundary pores (the paper's section 2.2): pores bounded by the inlet or outlet face
+//     whose void volume exceeds largePoreFactor x the median void volume of the interior pores.
+//     Their particles get, instead of the network force, the empirical drag of Rong, Dong and Yu
+//     2013 (reference/rong, Di Felice form with beta(eps, Re); physics.md 3.6) computed from the
+//     cell-averaged fluid velocity and porosity, plus the mean-pressure-gradient force V_p dP/L.
+//  5. Drive: if targetForce > 0, the pressure difference is relaxed after every exchange,
+//     dP <- dP + relaxation (dP F_target / F_z - dP)   (the paper's Fig. 4 relaxation, delta = 0.5,
+//     applied to the force balance instead of the flow rate), so the particle-fluid force balances
+//     the bed's buoyant weight; otherwise dP stays at its initial value.
+// Torques are zero (Eqs. 6-7 give forces only).
+//
+// Ownership: holds its FlowNetwork (rebuilt on re-tessellation). Everything is SI.
+#pragma once
+
+#include "dem/FluidModel.hpp"
+#include "dem/Packing.hpp"
+#include "dempnm/Permeability.hpp"
+
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dempnm {
+
+class FlowNetwork;
+
+struct PnmCouplingOptions {
+  PnmOptions network;                              // conductance law, inertial term, ...
+  dem::Box box;                                    // the domain
+  std::array<bool, 3> periodic{true, true, false}; // of the pore network; the flow axis is z
+  double viscosity = 0.0;                          // Pa s
+  double density = 0.0;                            // kg/m^3
+  double fluidTimeStep = 0.0;                      // s
+  double retessellationFraction = 0.1;             // of the radius; 0 = every exchange
+  double initialPressureDrop = 0.0;                // Pa, bottom minus top
+  double targetForce = 0.0; // N, total particle-fluid force along z to hold (<= 0: fixed dP)
+  double forceRelaxation = 0.5;
+  bool boundaryDrag = true;
+  double largePoreFactor = 3.0;
+};
+
+class PnmCoupling : public dem::FluidModel {
+public:
+  // Throws std::invalid_argument naming the bad option (non-positive viscosity, time step, box,
+  // a periodic flow axis, negative fractions).
+  explicit PnmCoupling(const PnmCouplingOptions& options);
+  ~PnmCoupling() override;
+
+  std::string name() const override { return "pnm"; }
+  double fluidTimeStep() const override { return options_.fluidTimeStep; }
+  void exchange(const dem::ParticleStateView& state, std::span<dem::Vec3> force,
+                std::span<dem::Vec3> torque) override;
+  std::vector<std::pair<std::string, double>> componentWallSeconds() const override;
+
+  // After the last exchange:
+  double pressureDrop() const { return pressureDrop_; }            // Pa
+  double superficialRelativeVelocity() const;                      // Q / A along z, m/s
+  double meanFluidVelocityZ() const { return meanFluidVelocity_; } // interstitial, lab frame, m/s
+  double porosity() const { return porosity_; }
+  std::vector<std::pair<std::string, double>> diagnostics() const;
+
+private:
+  void rebuild(const dem::ParticleStateView& state);
+  void addSeconds(const std::string& name, double s);
+
+  PnmCouplingOptions options_;
+  std::unique_ptr<FlowNetwork> network_;
+  std::vector<dem::Vec3> previous_;   // wrapped positions at the last exchange
+  std::vector<dem::Vec3> continuous_; // unwrapped positions
+  std::vector<dem::Vec3> atTess_;     // unwrapped positions at the last tessellation
+  std::vector<dem::Vec3> tessFrame_;  // wrapped positions given to the last tessellation
+  std::vector<double> volumeRate_;
+  std::vector<char> inLargePore_;
+  double pressureDrop_ = 0.0;
+  double meanFluidVelocity_ = 0.0;
+  double porosity_ = 0.0;
+  double lastForceRatio_ = 0.0;
+  long exchanges_ = 0, tessellations_ = 0, updates_ = 0;
+  double boundaryParticleSum_ = 0.0, largePoreSum_ = 0.0, dropRatioSum_ = 0.0;
+  std::vector<std::pair<std::string, double>> seconds_; // of networks already replaced + own
+};
+
+} // namespace dempnm
