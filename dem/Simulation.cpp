@@ -81,7 +81,7 @@ struct Simulation::Impl {
   std::vector<std::uint32_t> slotOf; // internal slot of scene index
 
   // External force/torque, scene order.
-  std::vector<Vec3> externalF, externalT;
+  std::vector<Vec3> externalF, externalT, previousF, previousT;
   bool externalActive = false;
 
   // Effects.
@@ -904,8 +904,15 @@ void Simulation::Impl::step() {
     if (fluidCounter % fluidEvery == 0) {
       ScopedTimer timer(wallFluid);
       refreshCache();
+      previousF = externalF;
+      previousT = externalT;
       ParticleStateView view{cx, cv, cw, cr, time};
       fluid->exchange(view, externalF, externalT);
+      // The new force already acts in this step's first half kick (f holds the old one).
+      for (std::size_t i = 0; i < n; ++i) {
+        f[i] += externalF[id[i]] - previousF[id[i]];
+        t[i] += externalT[id[i]] - previousT[id[i]];
+      }
     }
     ++fluidCounter;
   }

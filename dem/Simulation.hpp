@@ -90,7 +90,9 @@ public:
   Packing packing() const;                // current centres and radii with the domain box
 
   // Per-particle external force (N) and torque (N m) in scene order. A FluidModel overwrites them
-  // at each exchange; without one the caller may write them and they act until changed.
+  // at each exchange (at the start of a step, with the state at time(); the new values act from
+  // that step's first half kick on). Without one the caller may write them; they act from the
+  // next force evaluation (the second half kick of the next step()) until changed.
   std::span<Vec3> externalForce();
   std::span<Vec3> externalTorque();
 
