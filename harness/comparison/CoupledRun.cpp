@@ -1,0 +1,237 @@
+// CoupledRun: see CoupledRun.hpp for the physics of the cell, the sampling and the quasi-steady
+// criterion. This file holds the small pure pieces (cell figures, fluid properties at a Re) and the
+// driver loop.
+#include "harness/comparison/CoupledRun.hpp"
+
+#include "dem/PackingGenerator.hpp"
+#include "dem/Simulation.hpp"
+#include "dem/TimeStep.hpp"
+#include "harness/Metrics.hpp"
+#include "harness/Output.hpp"
+#include "reference/beetstra/beetstra.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace harness::comparison {
+
+double CellParameters::particleVolume() const {
+  return M_PI * diameter * diameter * diameter / 6.0;
+}
+double CellParameters::buoyantWeight() const {
+  return (particleDensity - fluidDensity) * particleVolume() * gravity;
+}
+double CellParameters::reducedGravity() const {
+  return gravity * (1.0 - fluidDensity / particleDensity);
+}
+double CellParameters::driveGradient() const {
+  return (1.0 - porosity) * (particleDensity - fluidDensity) * gravity;
+}
+
+// Balance F_tot = (rho_p - rho_f) V_p g with F_tot = F_d / eps and the BVK drag
+// F_d = F_BVK(phi, Re) 3 pi mu d U_s (reference/beetstra, physics.md 3.1, 3.4), U_s = Re mu/(rho_f d):
+//   3 pi mu^2 Re F_BVK / (rho_f eps) = W   =>   mu = sqrt(W rho_f eps / (3 pi Re F_BVK)).
+FlowPoint flowPointFor(const CellParameters& cell, double reynolds) {
+  if (!(reynolds > 0.0))
+    throw std::invalid_argument("flowPointFor: Reynolds number must be > 0, got " + std::to_string(reynolds));
+  const double phi = 1.0 - cell.porosity;
+  FlowPoint f;
+  f.reynolds = reynolds;
+  f.density = cell.fluidDensity;
+  f.bvkDragF = reference::beetstra::dragF(phi, reynolds);
+  f.viscosity = std::sqrt(cell.buoyantWeight() * cell.fluidDensity * cell.porosity /
+                          (3.0 * M_PI * reynolds * f.bvkDragF));
+  f.superficialSlip = reynolds * f.viscosity / (cell.fluidDensity * cell.diameter);
+  f.relaxationTime = f.superficialSlip / (cell.porosity * cell.reducedGravity());
+  return f;
+}
+
+dem::Packing cellPacking(const CellParameters& cell) {
+  const double l = cell.side();
+  const dem::Box box{{0.0, 0.0, 0.0}, {l, l, l}};
+  dem::RandomPackingReport report;
+  dem::Packing p = dem::randomPacking(box, {true, true, true}, cell.porosity, 0.5 * cell.diameter, 0.0,
+                                      cell.seed, {}, &report);
+  return p;
+}
+
+dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing) {
+  dem::Scene s;
+  s.sourcePath = "periodic-cell (generated)";
+  s.domain.box = packing.box;
+  s.domain.periodic = {true, true, true};
+  dem::Material m;
+  m.name = "glass";
+  m.density = cell.particleDensity;
+  m.youngModulus = cell.youngModulus;
+  m.poissonRatio = cell.poissonRatio;
+  m.restitution = cell.restitution;
+  m.slidingFriction = cell.slidingFriction;
+  s.materials.push_back(m);
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    dem::ParticleInit p;
+    p.position = packing.centre[i];
+    p.radius = packing.radius[i];
+    s.particles.push_back(p);
+  }
+  s.effects.gravity = dem::GravityEffect{{0.0, 0.0, -cell.reducedGravity()}};
+  s.effects.hertzMindlin = dem::HertzMindlinEffect{};
+  s.effects.slidingFriction = dem::SlidingFrictionEffect{};
+  s.run.rayleighFraction = cell.rayleighFraction;
+  return s;
+}
+
+void resetPeakRss(bool* resettable) {
+  std::ofstream f("/proc/self/clear_refs");
+  f << "5";
+  f.flush();
+  if (resettable)
+    *resettable = static_cast<bool>(f);
+}
+
+double peakRssSinceResetMb() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::istringstream in(line.substr(6));
+      double kb = 0.0;
+      in >> kb;
+      return kb / 1024.0;
+    }
+  }
+  return peakRssMb();
+}
+
+std::vector<double> fluctuation(const std::vector<double>& v) {
+  return metrics::normalisedFluctuation(v);
+}
+
+namespace {
+
+struct Sample {
+  double meanVz = 0.0, fluidVz = 0.0, rms = 0.0, meanForce = 0.0, meanVx = 0.0;
+};
+
+Sample takeSample(dem::Simulation& sim, const CoupledMethod& method) {
+  Sample s;
+  const auto v = sim.velocities();
+  const auto f = sim.externalForce();
+  const double n = static_cast<double>(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    s.meanVz += v[i].z / n;
+    s.meanVx += v[i].x / n;
+    s.meanForce += f[i].z / n;
+  }
+  double var = 0.0;
+  for (const auto& vi : v)
+    var += (vi.z - s.meanVz) * (vi.z - s.meanVz) / n;
+  s.rms = std::sqrt(var);
+  s.fluidVz = method.meanFluidVelocityZ ? method.meanFluidVelocityZ() : 0.0;
+  return s;
+}
+
+void checkFinite(const Sample& s, const std::string& method, double time) {
+  if (!std::isfinite(s.meanVz) || !std::isfinite(s.fluidVz) || !std::isfinite(s.meanForce))
+    throw std::runtime_error("periodic-cell: " + method +
+                             " produced a non-finite state at t = " + std::to_string(time) +
+                             " s (mean particle velocity, fluid velocity or force); "
+                             "reduce the fluid step or the DEM rayleigh fraction");
+}
+
+} // namespace
+
+RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const FlowPoint& flow,
+                     const MethodFactory& factory, const RunControl& control) {
+  if (!(control.blockDuration > 0.0) || !(control.windowDuration > 0.0) || !(control.sampleInterval > 0.0))
+    throw std::invalid_argument("runCoupled: blockDuration, windowDuration and sampleInterval must be > 0");
+  resetPeakRss();
+  const Stopwatch clock;
+  CoupledMethod method = factory(scene);
+  RunResult r;
+  r.method = method.name;
+  r.fluidTimeStep = method.model->fluidTimeStep();
+  dem::Scene demScene = scene;
+  const double dtDem = demScene.run.rayleighFraction.value_or(0.2) * dem::sceneRayleighTimeStep(scene);
+  const double subSteps = std::max(1.0, std::ceil(r.fluidTimeStep / dtDem - 1e-9));
+  demScene.run.rayleighFraction.reset();
+  demScene.run.timeStep = r.fluidTimeStep / subSteps;
+  dem::SimulationOptions options;
+  options.threads = control.threads;
+  dem::Simulation sim(demScene, options);
+  sim.setFluidModel(std::move(method.model));
+  r.demTimeStep = sim.timeStep();
+
+  const auto runBlock = [&](double duration, auto&& onSample) {
+    const int samples = std::max(1, static_cast<int>(std::lround(duration / control.sampleInterval)));
+    for (int k = 0; k < samples; ++k) {
+      sim.runFor(control.sampleInterval);
+      const Sample s = takeSample(sim, method);
+      checkFinite(s, r.method, sim.time());
+      onSample(s);
+    }
+  };
+
+  // Settling: blocks until the slip and the fluctuation level stop changing.
+  double prevSlip = 0.0, prevRms = 0.0;
+  for (int b = 0; b < control.maxSettleBlocks; ++b) {
+    double slip = 0.0, rms = 0.0;
+    int count = 0;
+    runBlock(control.blockDuration, [&](const Sample& s) {
+      slip += s.meanVz - s.fluidVz;
+      rms += s.rms;
+      ++count;
+    });
+    slip /= count;
+    rms /= count;
+    r.blockSlip.push_back(slip);
+    r.blockRms.push_back(rms);
+    r.settleBlocks = b + 1;
+    if (b + 1 >= control.minSettleBlocks && b > 0) {
+      const bool slipSteady = std::fabs(slip - prevSlip) <= control.slipTolerance * std::fabs(slip);
+      const bool rmsSteady = std::fabs(rms - prevRms) <= control.fluctuationTolerance * std::max(rms, 1e-300);
+      if (slipSteady && rmsSteady) {
+        r.steady = true;
+        break;
+      }
+    }
+    prevSlip = slip;
+    prevRms = rms;
+  }
+  r.settleTime = sim.time();
+
+  // Window.
+  runBlock(control.windowDuration, [&](const Sample& s) {
+    const auto v = sim.velocities();
+    for (const auto& vi : v) {
+      r.vzRelative.push_back(vi.z - s.fluidVz);
+      r.vxFluct.push_back(vi.x - s.meanVx);
+    }
+    r.sampleTime.push_back(sim.time());
+    r.sampleSlip.push_back(s.meanVz - s.fluidVz);
+    r.sampleMeanForce.push_back(s.meanForce);
+  });
+  r.samples = r.sampleTime.size();
+  r.simulatedTime = sim.time();
+  r.demSteps = sim.stepCount();
+  const double ns = static_cast<double>(r.samples);
+  r.meanSlip = std::accumulate(r.sampleSlip.begin(), r.sampleSlip.end(), 0.0) / ns;
+  r.meanForceZ = std::accumulate(r.sampleMeanForce.begin(), r.sampleMeanForce.end(), 0.0) / ns;
+  r.superficialSlip = cell.porosity * std::fabs(r.meanSlip);
+  r.measuredReynolds = flow.density * r.superficialSlip * cell.diameter / flow.viscosity;
+  r.apparentPermeability = flow.viscosity * r.superficialSlip / cell.driveGradient();
+  for (const auto& [name, seconds] : sim.effectWallSeconds())
+    r.componentWall[name] = seconds;
+  if (method.diagnostics)
+    r.diagnostics = method.diagnostics();
+  r.wall_s = clock.wallSeconds();
+  r.cpu_s = clock.cpuSeconds();
+  r.peak_rss_mb = peakRssSinceResetMb();
+  return r;
+}
+
+} // namespace harness::comparison

@@ -1,0 +1,155 @@
+// CoupledRun: the driver of one coupled particle-fluid run in the periodic 7.5 d_p cell (issue 5,
+// the paper's section 3.1), shared by DEM-PNM and DEM-LBM so that both see the same DEM engine, the
+// same particles, the same DEM parameters and the same sampling.
+//
+// Physics of the cell (physics.md sections 3.1, 5.5 and 6):
+// - Particles: a cube of side 7.5 d_p, periodic in x, y and z, monodisperse spheres of d_p from
+//   dem::randomPacking with a fixed seed (the same initial packing for both methods).
+// - Gravity is the buoyant (reduced) gravity g' = g (1 - rho_f / rho_p) along -z: the hydrostatic
+//   part of the fluid pressure is folded into gravity, so the fluid models see the dynamic pressure
+//   only.
+// - Drive: a mean dynamic pressure gradient G = -dp*/dz that balances the buoyant weight of the
+//   bed, N F_tot = G V_cell = N (rho_p - rho_f) V_p g, i.e. G = (1 - eps)(rho_p - rho_f) g (the
+//   paper's "balance between the gravitational force and the particle-fluid forces"). The PNM
+//   imposes it as a pressure difference G L_z between the non-periodic bottom and top faces; the
+//   LBM as a Guo body-force density G on the fluid nodes of a fully periodic lattice, which gives
+//   the same flow (physics.md 5.5), plus the mean-gradient force G V_p on each particle that a
+//   periodic lattice cannot produce (its momentum exchange gives F_d = eps F_tot only).
+// - Re = rho_f U_s d_p / mu with U_s the superficial slip velocity. The fluid density is fixed and
+//   the viscosity is chosen so that the Beetstra-van der Hoef-Kuipers 2007 drag (reference/beetstra)
+//   at the cell's solid fraction balances the buoyant weight at the target Re; the Re each method
+//   actually reaches is measured and reported beside the nominal one.
+//
+// Sampling (what v' means here): the paper's v' = (v - <v>) / <v> with v the streamwise (z)
+// particle velocity measured relative to the mean interstitial fluid velocity of the cell, so that
+// <v> is the mean particle-fluid slip (negative: the particles settle through the fluid); <v> is
+// the average over all particles and all samples of the window. Measuring in the frame of the
+// fluid makes the two methods comparable: the pore network fixes the bed's frame, the periodic
+// lattice conserves the total momentum, so their lab-frame mean particle velocities differ.
+//
+// Quasi-steady criterion: the run proceeds in blocks of `blockDuration`; the system is quasi-steady
+// when, between two consecutive blocks, the block-mean slip changes by less than `slipTolerance`
+// (relative) and the block r.m.s. of the particle velocity fluctuation by less than
+// `fluctuationTolerance` (relative). Sampling then runs for `windowDuration`. If the criterion is
+// not met within `maxSettleBlocks`, the window is sampled anyway and `steady` is false (reported).
+#pragma once
+
+#include "dem/FluidModel.hpp"
+#include "dem/Packing.hpp"
+#include "dem/Scene.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace harness::comparison {
+
+struct CellParameters {
+  double diameter = 0.01;          // d_p, m (paper section 3.1)
+  double sideInDiameters = 7.5;    // cube side / d_p (paper section 3.1)
+  double porosity = 0.5;           // eps of the initial random packing (physics.md section 6: N = 403)
+  double particleDensity = 2500.0; // kg/m^3, glass
+  double fluidDensity = 1000.0;    // kg/m^3, a liquid (viscosity set by Re)
+  double gravity = 9.81;           // m/s^2
+  std::uint64_t seed = 20190343;   // dem::randomPacking seed, shared by both methods
+  // DEM material (the same for both methods): reduced stiffness as in the paper's Table 1.
+  double youngModulus = 5.0e7; // Pa
+  double poissonRatio = 0.3;
+  double restitution = 0.9;
+  double slidingFriction = 0.3;
+  double rayleighFraction = 0.2; // DEM step = fraction of the Rayleigh step
+
+  double side() const { return diameter * sideInDiameters; }
+  double particleVolume() const; // m^3
+  double buoyantWeight() const;  // (rho_p - rho_f) V_p g, N
+  double reducedGravity() const; // g (1 - rho_f / rho_p), m/s^2
+  double driveGradient() const;  // G = (1 - eps)(rho_p - rho_f) g, Pa/m
+};
+
+// Fluid properties and the nominal flow at a target Re (see the header comment).
+struct FlowPoint {
+  double reynolds = 0.0;        // target Re = rho_f U_s d / mu
+  double viscosity = 0.0;       // Pa s
+  double density = 0.0;         // kg/m^3
+  double superficialSlip = 0.0; // nominal U_s, m/s
+  double relaxationTime = 0.0;  // U_s / (eps g'): time for g' to reach the interstitial slip, s
+  double bvkDragF = 0.0;        // F_BVK(phi, Re) used
+};
+FlowPoint flowPointFor(const CellParameters& cell, double reynolds);
+
+// The shared initial packing (periodic on all axes, [0, L]^3).
+dem::Packing cellPacking(const CellParameters& cell);
+// The DEM scene of the cell: packing, one material, reduced gravity, hertz_mindlin and
+// sliding_friction, Rayleigh-fraction time step. No fluid (the driver sets the model directly).
+dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing);
+
+// What the driver needs from a fluid model besides dem::FluidModel.
+struct CoupledMethod {
+  std::string name; // "pnm", "lbm", ...
+  std::unique_ptr<dem::FluidModel> model;
+  // Mean interstitial fluid velocity along z in the lab frame, m/s, after the last exchange.
+  std::function<double()> meanFluidVelocityZ;
+  // Model diagnostics worth reporting at the end (counts, tau, Mach, retessellations, ...).
+  std::function<std::vector<std::pair<std::string, double>>()> diagnostics;
+};
+
+struct RunControl {
+  double blockDuration = 0.0; // s
+  int minSettleBlocks = 2;
+  int maxSettleBlocks = 10;
+  double windowDuration = 0.0; // s
+  double sampleInterval = 0.0; // s between samples inside blocks and the window
+  double slipTolerance = 0.05;
+  double fluctuationTolerance = 0.15;
+  int threads = 1;
+};
+
+struct RunResult {
+  std::string method;
+  bool steady = false;
+  int settleBlocks = 0;
+  double settleTime = 0.0;                 // s simulated before the window
+  double simulatedTime = 0.0;              // s, settle + window
+  std::size_t samples = 0;                 // samples in the window
+  std::vector<double> vzRelative;          // v_z - <u_f>(t), every particle and sample of the window, m/s
+  std::vector<double> vxFluct;             // v_x - <v_x>(t), every particle and sample, m/s
+  std::vector<double> sampleTime;          // s
+  std::vector<double> sampleSlip;          // <v_z>(t) - <u_f>(t), m/s
+  std::vector<double> sampleMeanForce;     // mean particle-fluid force z per particle, N
+  std::vector<double> blockSlip, blockRms; // settle diagnostics per block
+  double meanSlip = 0.0;                   // window mean of <v_z> - <u_f>, m/s (interstitial, negative)
+  double meanForceZ = 0.0;                 // window mean particle-fluid force per particle along z, N
+  double superficialSlip = 0.0;            // eps |meanSlip|, m/s
+  double measuredReynolds = 0.0;           // rho_f U_s d / mu
+  double apparentPermeability = 0.0;       // mu U_s / G, m^2
+  double wall_s = 0.0, cpu_s = 0.0, peak_rss_mb = 0.0;
+  std::size_t demSteps = 0;
+  double demTimeStep = 0.0, fluidTimeStep = 0.0;
+  std::map<std::string, double> componentWall; // s, from Simulation::effectWallSeconds()
+  std::vector<std::pair<std::string, double>> diagnostics;
+};
+
+// Builds the model for the scene's particles (called inside runCoupled, after the peak-memory
+// reset, so the model's allocation counts against its method). The DEM step is then set to
+// fluidTimeStep / k with k = ceil(fluidTimeStep / (rayleighFraction x Rayleigh step)), so that a
+// whole number of DEM steps fits each fluid step (no drift between the fluid and particle clocks).
+using MethodFactory = std::function<CoupledMethod(const dem::Scene& scene)>;
+
+// Runs the method `factory` builds on `scene` (settle by the criterion, then sample the window).
+// Throws what the Simulation or the model throws (instability names the step and the particle).
+RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const FlowPoint& flow,
+                     const MethodFactory& factory, const RunControl& control);
+
+// v' = (v - <v>) / <v> of the samples (harness::metrics::normalisedFluctuation).
+std::vector<double> fluctuation(const std::vector<double>& v);
+
+// Peak resident set since the last reset, MiB (Linux: /proc/self/clear_refs "5" resets VmHWM; if
+// that is not possible the process-lifetime peak is returned and `resettable` is false).
+void resetPeakRss(bool* resettable = nullptr);
+double peakRssSinceResetMb();
+
+} // namespace harness::comparison
