@@ -267,7 +267,9 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
     double qIn = 0.0, qOut = 0.0;
     for (std::size_t t = 0; t < nt; ++t) {
       const Throat& th = tess_.throats[t];
-      const double q = std::isinf(invG[t]) ? 0.0 : fluxForDrop(throatDrop(t), invG[t], bq[t]);
+      const bool sealed = std::isinf(invG[t]) || role_[th.pore[0]] == PoreRole::Isolated ||
+                          role_[th.pore[1]] == PoreRole::Isolated;
+      const double q = sealed ? 0.0 : fluxForDrop(throatDrop(t), invG[t], bq[t]);
       flux_[t] = q;
       const int ua = unknown_[th.pore[0]], ub = unknown_[th.pore[1]];
       if (th.pore[0] != th.pore[1]) {
@@ -379,21 +381,28 @@ void FlowNetwork::computeForces() {
     // Paper Eq. 6 (solid part A_s dP n) and Eq. 7 (fluid part A_f dP n, the viscous drag).
     const Vec3 fp = tg.normal * ((tg.totalArea - tg.fluidArea) * dp);
     const Vec3 fv = tg.normal * (tg.fluidArea * dp);
-    double sShare = 0.0, pShare = 0.0;
+    // Shares: solid cross-section for Eq. 6, wetted perimeter for Eq. 7; where a throat has no
+    // wetted perimeter (closed by overlaps) the viscous part follows the solid shares, and where it
+    // has neither, the particle sites share equally, so no force is lost.
+    std::array<double, 3> ws = tg.solidShare, wp = tg.perimeterShare;
+    const double sSum = ws[0] + ws[1] + ws[2];
+    if (!(sSum > 0.0)) {
+      int np = 0;
+      for (int k = 0; k < 3; ++k)
+        np += tess_.sites[th.site[k]].particle >= 0 ? 1 : 0;
+      for (int k = 0; k < 3; ++k)
+        ws[k] = tess_.sites[th.site[k]].particle >= 0 ? 1.0 / np : 0.0;
+    }
+    if (!(wp[0] + wp[1] + wp[2] > 0.0))
+      wp = ws;
     for (int k = 0; k < 3; ++k) {
       const Site& s = tess_.sites[th.site[k]];
-      const Vec3 f = fp * tg.solidShare[k] + fv * tg.perimeterShare[k];
-      sShare += tg.solidShare[k];
-      pShare += tg.perimeterShare[k];
+      const Vec3 f = fp * ws[k] + fv * wp[k];
       if (s.particle >= 0)
         particleForce_[s.particle] += f;
       else
         wallForce_[s.face] += f;
     }
-    if (sShare == 0.0)
-      lostForce_ += fp;
-    if (pShare == 0.0)
-      lostForce_ += fv;
   }
   // Pressure on the wall faces bounding each pore.
   for (const PoreCap& cap : geom_.caps)

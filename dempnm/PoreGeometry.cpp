@@ -163,6 +163,18 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
       perimSum += perim[k];
     }
     tg.fluidArea = tg.totalArea - solidSum;
+    if (s[0]->particle >= 0 && s[1]->particle >= 0 && s[2]->particle >= 0) {
+      // Closed throat: the in-plane radical centre of the three discs lies inside all of them, so
+      // their union covers the facet (the sector-lens formula above only holds for small overlaps).
+      const Vec3 e1 = x[1] - x[0], e2 = x[2] - x[0];
+      const std::array<Vec3, 3> rows{e1 * 2.0, e2 * 2.0, cross(e1, e2)};
+      const double w0 = s[0]->radius * s[0]->radius;
+      const std::array<double, 3> rhs{norm2(e1) - s[1]->radius * s[1]->radius + w0,
+                                      norm2(e2) - s[2]->radius * s[2]->radius + w0, 0.0};
+      Vec3 y;
+      if (kernels::solve3(rows, rhs, y) && norm2(y) - w0 <= 0.0)
+        tg.fluidArea = 0.0;
+    }
     if (tg.fluidArea <= 0.0) {
       tg.fluidArea = 0.0;
       ++g.clampedThroats;

@@ -12,12 +12,14 @@ const std::map<std::string, SuiteFactory>& suiteRegistry() {
       {"quick", makeQuickSuite},
       {"all", makeAllSuite},
       {"dem", makeDemSuite},
+      {"bed", makeBedSuite},
+      {"stability", makeStabilitySuite},
   };
   return registry;
 }
 
 const std::vector<std::string>& quickSuiteParts() {
-  static const std::vector<std::string> parts = {"dem"};
+  static const std::vector<std::string> parts = {"dem", "bed", "stability"};
   return parts;
 }
 

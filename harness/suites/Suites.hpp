@@ -11,5 +11,7 @@ namespace harness {
 std::unique_ptr<Suite> makeQuickSuite(); // "quick": every part's --quick cases (quickSuiteParts())
 std::unique_ptr<Suite> makeAllSuite(); // "all": every registered suite
 std::unique_ptr<Suite> makeDemSuite(); // "dem": restitution, Hertz contact duration, settling bed
+std::unique_ptr<Suite> makeBedSuite(); // "bed": fixed-bed dP against U, u_mf vs Ergun and Wen-Yu (issue 6)
+std::unique_ptr<Suite> makeStabilitySuite(); // "stability": hard cases that must stay finite or stop clearly (issue 6)
 
 } // namespace harness

@@ -1,0 +1,10 @@
+# Pore-network tests: unit (geometry kernels, invariances, hard cases, force and mass balance) and
+# validation (SC arrays vs Zick & Homsy, random packings vs Kozeny-Carman) with stated bands.
+add_executable(pnm_test pnm_test.cpp)
+target_include_directories(pnm_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pnm_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
+gtest_discover_tests(pnm_test TEST_FILTER "Pnm*:-PnmValidation*" PROPERTIES LABELS unit)
+add_executable(pnm_validation_test pnm_validation_test.cpp)
+target_include_directories(pnm_validation_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pnm_validation_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
+gtest_discover_tests(pnm_validation_test PROPERTIES LABELS validation)
