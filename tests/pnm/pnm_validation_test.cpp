@@ -1,4 +1,109 @@
+// Validation of the pore network against literature permeabilities, with stated bands.
+//
+// 1. Simple-cubic arrays vs Zick & Homsy 1982 Table 2 (reference/zick_homsy; K = F/(6 pi mu a U_s),
+//    F = |grad p| s^3 per sphere, so K = s^3 / (6 pi a k)). A Delaunay pore network is not exact
+//    for SC: each square face throat is split into two triangular throats and, with g ~ A_f^2
+//    (Thompson-Fogler, D* area-equivalent), that alone halves the face conductance; the cube's
+//    co-spherical cells all share one power centre. The bands below are therefore wide physics
+//    bands (the sign and size of the deviation explained in /work/notes/pnm.md), and each law is
+//    also pinned to the deviation measured when the test was written (+-3 %), so a change of the
+//    model shows up as a failure to be explained, not as silent drift.
+// 2. Random packings, porosity 0.36-0.48, vs Kozeny-Carman k = d^2 eps^3 / (180 (1 - eps)^2)
+//    (reference/kozeny_carman; d the mean diameter). Band: +-40 % for the default law
+//    (thompson_fogler). Why: the Carman constant 180 and Ergun's 150 differ by 20 % for the same
+//    beds, KC ignores the size spread (+-20 % here) and the small periodic samples (~400 spheres)
+//    scatter by several %. chareyre_hydraulic_radius MISSES this band at eps >= 0.44 (k/k_KC = 1.41
+//    and 1.59 when written; reported in /work/notes/pnm.md, not hidden): for it the test asserts the
+//    measured bias (k/k_KC rising with eps, within a factor 2), which is what the comparison of the
+//    two laws relies on.
+#include "dempnm/Permeability.hpp"
+#include "reference/kozeny_carman/kozeny_carman.hpp"
+#include "reference/zick_homsy/zick_homsy.hpp"
+#include "tests/pnm/PnmTestPackings.hpp"
+
 #include <gtest/gtest.h>
-TEST(PnmPlaceholder, Builds) {
-  SUCCEED();
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+namespace {
+
+struct ScCase {
+  double phi;
+  double kZickHomsy;
+  double ratioThompsonFogler; // K_PNM / K_ZH measured when written (Release, 2x2x2 cells)
+  double ratioChareyre;
+};
+
+double scRatio(double phi, double kZh, const char* law) {
+  const auto p = pnmtest::simpleCubic(std::min(phi, dem::maxSolidFraction(dem::Lattice::SimpleCubic)), 2);
+  dempnm::PnmOptions o;
+  o.conductance = law;
+  const auto r = dempnm::computePermeability(p, o);
+  const double s = p.packing.box.size().x / 2.0;
+  const double a = p.packing.radius[0];
+  const double k = s * s * s / (6.0 * std::numbers::pi * a * r.permeability_m2);
+  EXPECT_LT(r.force_balance_rel_error, 1e-8);
+  return k / kZh;
 }
+
+TEST(PnmValidation, SimpleCubicVsZickHomsy) {
+  const auto& t = reference::zick_homsy::kSimpleCubic;
+  const ScCase cases[] = {{t[2].phi, t[2].k, 4.122, 0.2183},
+                          {t[3].phi, t[3].k, 3.024, 0.3349},
+                          {t[4].phi, t[4].k, 2.404, 0.5067},
+                          {t[5].phi, t[5].k, 2.376, 0.7443},
+                          {t[6].phi, t[6].k, 2.753, 1.0314}};
+  for (const ScCase& c : cases) {
+    const double tf = scRatio(c.phi, c.kZickHomsy, "thompson_fogler");
+    const double ch = scRatio(c.phi, c.kZickHomsy, "chareyre_hydraulic_radius");
+    std::printf("SC phi=%.4f  K_ZH=%.3f  TF K/K_ZH=%.4f  Chareyre K/K_ZH=%.4f\n", c.phi, c.kZickHomsy, tf,
+                ch);
+    // Physics bands: TF over-predicts the drag (split face throats, see header) by 1.5x-5x;
+    // Chareyre's hydraulic radius under-predicts it at low phi, where the cubic pore is large.
+    EXPECT_GT(tf, 1.5) << c.phi;
+    EXPECT_LT(tf, 5.0) << c.phi;
+    EXPECT_GT(ch, 0.15) << c.phi;
+    EXPECT_LT(ch, 1.3) << c.phi;
+    if (c.phi > 0.44) {
+      EXPECT_NEAR(ch, 1.0, 0.3) << "Chareyre at dense SC, phi " << c.phi;
+    }
+    // Regression pins (+-3 %).
+    EXPECT_NEAR(tf / c.ratioThompsonFogler, 1.0, 0.03) << c.phi;
+    EXPECT_NEAR(ch / c.ratioChareyre, 1.0, 0.03) << c.phi;
+  }
+}
+
+TEST(PnmValidation, RandomPackingsVsKozenyCarman) {
+  double previousChareyre = 0.0;
+  for (double eps : {0.36, 0.40, 0.44, 0.48}) {
+    const auto p = pnmtest::randomBed(eps, 400, {true, true, true}, 7);
+    double d = 0.0;
+    for (double r : p.packing.radius)
+      d += 2.0 * r;
+    d /= static_cast<double>(p.packing.size());
+    for (const char* law : {"thompson_fogler", "chareyre_hydraulic_radius"}) {
+      dempnm::PnmOptions o;
+      o.conductance = law;
+      const auto r = dempnm::computePermeability(p, o);
+      const double kc = reference::kozeny_carman::permeability(d, r.porosity);
+      std::printf("random eps=%.4f N=%zu %s k/k_KC=%.4f\n", r.porosity, p.packing.size(), law,
+                  r.permeability_m2 / kc);
+      const double ratio = r.permeability_m2 / kc;
+      if (std::string(law) == "thompson_fogler") {
+        EXPECT_NEAR(ratio, 1.0, 0.4) << law << " eps " << eps;
+      } else {
+        EXPECT_GT(ratio, previousChareyre) << "Chareyre bias not monotonic at eps " << eps;
+        EXPECT_GT(ratio, 0.5);
+        EXPECT_LT(ratio, 2.0);
+        previousChareyre = ratio;
+      }
+      EXPECT_LT(r.force_balance_rel_error, 1e-8);
+      EXPECT_LT(pnmtest::diagnostic(r, "mass_residual_rel"), 1e-10);
+    }
+  }
+}
+
+} // namespace
