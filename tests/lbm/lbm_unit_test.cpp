@@ -1,6 +1,7 @@
 // LBM unit tests: lattice constants, the kernel variants agreeing bit for bit, equilibrium as a
 // fixed point, mass conservation to round-off, and the mapping's links.
 #include "lbm/D3Q19.hpp"
+#include "lbm/LbmFluidModel.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/StreamCollide.hpp"
 
@@ -8,6 +9,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 namespace {
 
@@ -148,6 +150,62 @@ TEST(LbmMapping, SphereLinksAcrossPeriodicBoundary) {
   // Every link's wall point lies on the sphere (Bouzidi q from the exact crossing).
   for (const Link& l : s->geometry().particleLinks())
     EXPECT_NEAR(dem::norm(l.arm), 3.2, 1e-5);
+}
+
+} // namespace
+
+namespace {
+
+lbm::LbmFluidConfig sphereCell(double speed) {
+  lbm::LbmFluidConfig c;
+  const double d = 1e-3;
+  c.box = {{0, 0, 0}, {1.5 * d, 1.5 * d, 1.5 * d}};
+  c.density = 1000;
+  c.viscosity = 1e-3;
+  c.diameter = d;
+  c.expectedSpeed = speed;
+  c.options.resolution = 8;
+  return c;
+}
+
+TEST(LbmFluidModel, LogsDerivedNumbersAndRejectsMachAbove01) {
+  std::ostringstream log;
+  lbm::LbmFluidModel ok(sphereCell(1e-4), &log);
+  EXPECT_NE(log.str().find("tau = 1"), std::string::npos);
+  EXPECT_NE(log.str().find("cells per diameter = 8"), std::string::npos);
+  EXPECT_NE(log.str().find("Mach"), std::string::npos);
+  EXPECT_NE(log.str().find("Re = "), std::string::npos);
+  try {
+    lbm::LbmFluidModel bad(sphereCell(1.0), nullptr);
+    FAIL() << "Mach > 0.1 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("[lbm] tau"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("[lbm] resolution"), std::string::npos);
+  }
+  auto c = sphereCell(1e-4);
+  c.options.collision = lbm::Collision::Bgk;
+  c.options.tau = 3.0;
+  EXPECT_THROW(lbm::LbmFluidModel(c, nullptr), std::invalid_argument);
+}
+
+TEST(LbmFluidModel, FixedSphereForceBalancesTheBodyForceInSi) {
+  // One sphere fixed in a periodic cell, body force G: at steady state F_MEM + G V_p = G V_cell
+  // (all SI). 1 % after 600 steps (the Darcy time k/nu is ~30 steps here): the mapped solid
+  // volume differs from 4/3 pi a^3 by a few per cent at 8 cells per diameter, and G V_p uses the
+  // exact volume while the lattice drives only its fluid nodes.
+  auto c = sphereCell(1e-4);
+  c.bodyForce = {0, 0, 1.0};
+  lbm::LbmFluidModel m(c, nullptr);
+  std::vector<dem::Vec3> pos{{0.75e-3, 0.75e-3, 0.75e-3}}, vel(1), omega(1), f(1), t(1);
+  std::vector<double> rad{0.5e-3};
+  dem::ParticleStateView v{pos, vel, omega, rad, 0.0};
+  for (int k = 0; k < 600; ++k)
+    m.exchange(v, f, t);
+  const double cell = std::pow(1.5e-3, 3);
+  std::printf("fluid model: F_z %.4e N vs G V_cell %.4e N, dt %.3e s\n", f[0].z, 1.0 * cell,
+              m.fluidTimeStep());
+  EXPECT_NEAR(f[0].z / (1.0 * cell), 1.0, 0.01);
+  EXPECT_NEAR(m.fluidTimeStep(), (1.0 / 6.0) * std::pow(1e-3 / 8, 2) / 1e-6, 1e-12);
 }
 
 } // namespace

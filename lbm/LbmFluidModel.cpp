@@ -1,0 +1,130 @@
+// LbmFluidModel: see LbmFluidModel.hpp.
+#include "lbm/LbmFluidModel.hpp"
+
+#include "lbm/Solver.hpp"
+#include "lbm/Units.hpp"
+
+#include <cmath>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace lbm {
+
+LbmFluidModel::LbmFluidModel(const LbmFluidConfig& c, std::ostream* log) : config_(c) {
+  if (!(c.density > 0.0) || !(c.viscosity > 0.0))
+    throw std::invalid_argument("lbm: fluid density and viscosity must be > 0");
+  if (!(c.diameter > 0.0) || !(c.options.resolution > 2.0))
+    throw std::invalid_argument("lbm: particle diameter must be > 0 and " + c.resolutionKey +
+                                " (cells per diameter) > 2");
+  const dem::Vec3 L = c.box.size();
+  double dx = c.diameter / c.options.resolution;
+  for (int a = 0; a < 3; ++a)
+    if (c.periodic[a]) {
+      dx = L[a] / std::max(1.0, std::round(L[a] / dx));
+      break;
+    }
+  int cells[3];
+  for (int a = 0; a < 3; ++a) {
+    const int n = std::max(1, static_cast<int>(std::lround(L[a] / dx)));
+    if (c.periodic[a] && std::abs(n * dx - L[a]) > 1e-6 * L[a]) {
+      std::ostringstream m;
+      m << "lbm: periodic box side "
+        << "xyz"[a] << " = " << L[a] << " m is not a whole number of cells of " << dx << " m; change "
+        << c.resolutionKey << " or the box";
+      throw std::invalid_argument(m.str());
+    }
+    cells[a] = c.periodic[a] ? n : n + 2;
+    offset_[a] = c.periodic[a] ? 0.5 : -0.5;
+  }
+  units_ = std::make_unique<Units>(dx, c.options.tau, c.viscosity / c.density, c.density);
+  if (log)
+    *log << units_->describe(c.diameter, c.expectedSpeed, c.viscosity / c.density) << " ("
+         << toString(c.options.collision) << ", " << toString(c.options.boundaryLaw) << ", "
+         << toString(c.options.precision) << ", lattice " << cells[0] << " x " << cells[1] << " x "
+         << cells[2] << ")\n";
+  units_->checkStability(c.options.collision, c.expectedSpeed,
+                         c.tauKey + ", " + c.resolutionKey + " or " + c.speedKey);
+
+  SolverConfig cfg;
+  cfg.nx = cells[0];
+  cfg.ny = cells[1];
+  cfg.nz = cells[2];
+  cfg.periodic = c.periodic;
+  cfg.collision = c.options.collision;
+  cfg.precision = c.options.precision;
+  cfg.boundaryLaw = c.options.boundaryLaw;
+  cfg.tau = c.options.tau;
+  cfg.magic = c.options.magic;
+  solver_ = Solver::create(cfg);
+  for (int a = 0; a < 3; ++a) {
+    if (c.periodic[a])
+      continue;
+    for (int z = 0; z < cells[2]; ++z)
+      for (int y = 0; y < cells[1]; ++y)
+        for (int x = 0; x < cells[0]; ++x) {
+          const int k = a == 0 ? x : (a == 1 ? y : z);
+          if (k == 0 || k == cells[a] - 1)
+            solver_->geometry().setStatic(x, y, z, Geometry::Wall);
+        }
+  }
+  solver_->geometry().buildWallLinks();
+  dem::Vec3 g;
+  for (int a = 0; a < 3; ++a)
+    g[a] = units_->forceDensityToLattice(c.bodyForce[a]);
+  solver_->setBodyForce(g);
+  solver_->initialise([](int, int, int) { return CellState{1.0, {}}; });
+  solver_->setRemapEachStep(true);
+}
+
+LbmFluidModel::~LbmFluidModel() = default;
+
+double LbmFluidModel::fluidTimeStep() const {
+  return units_->dt();
+}
+
+void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem::Vec3> force,
+                             std::span<dem::Vec3> torque) {
+  const std::size_t n = state.position.size();
+  std::vector<LatticeSphere> spheres(n);
+  const double toLu = 1.0 / units_->velocityToSi(1.0);
+  for (std::size_t p = 0; p < n; ++p) {
+    for (int a = 0; a < 3; ++a)
+      spheres[p].centre[a] = units_->lengthToLattice(state.position[p][a] - config_.box.lo[a]) - offset_[a];
+    spheres[p].radius = units_->lengthToLattice(state.radius[p]);
+    spheres[p].velocity = state.velocity[p] * toLu;
+    spheres[p].angularVelocity = state.angularVelocity[p] * units_->dt();
+  }
+  solver_->setParticles(std::move(spheres));
+  if (steps_ == 0)
+    solver_->mapParticles(); // the initial covering is not a force
+  solver_->step();
+  ++steps_;
+  if (steps_ % config_.healthEvery == 0)
+    solver_->checkHealth(0.3 / std::sqrt(3.0)); // stop at Mach 0.3, long before NaN
+  const auto& f = solver_->particleForce();
+  const auto& t = solver_->particleTorque();
+  for (std::size_t p = 0; p < n; ++p) {
+    force[p] = f[p] * units_->forceToSi(1.0);
+    torque[p] = t[p] * units_->torqueToSi(1.0);
+    if (config_.addGradientForce) {
+      const double r = state.radius[p];
+      force[p] += config_.bodyForce * (4.0 / 3.0 * M_PI * r * r * r);
+    }
+  }
+}
+
+std::vector<std::pair<std::string, double>> LbmFluidModel::componentWallSeconds() const {
+  return solver_->componentSeconds();
+}
+
+dem::Vec3 LbmFluidModel::fluidMomentum() const {
+  const double scale = config_.density * std::pow(units_->dx(), 3) * units_->velocityToSi(1.0);
+  return solver_->fluidMomentum() * scale;
+}
+
+double LbmFluidModel::fluidMass() const {
+  return solver_->fluidMass() * config_.density * std::pow(units_->dx(), 3);
+}
+
+} // namespace lbm
