@@ -110,7 +110,9 @@ struct Simulation::Impl {
   std::vector<std::uint8_t> nbrShift;
   std::vector<Vec3> history, oldHistory, wallHistory; // wallHistory[i * walls + k]
   std::vector<EntryConstants> entryConstants;
-  std::vector<std::uint32_t> candidates; // per-thread scratch of the pair kernel
+  std::vector<std::uint32_t> candidates;                 // per-thread scratch of the pair kernel
+  std::vector<std::uint8_t> contactFlag, oldContactFlag; // per entry: spring valid (in contact)
+  std::vector<std::uint8_t> flagScratch;                 // per-thread scratch of the pair kernel
   std::size_t candidateStride = 0;
   std::vector<std::size_t> threadBegin;
   std::vector<std::vector<Vec3>> bufferF, bufferT;
@@ -299,6 +301,9 @@ void Simulation::Impl::validate() const {
            " is not in [0, " + std::to_string(nm) + ")");
     if (!(p.radius > 0.0))
       fail("particle " + std::to_string(i) + ": radius must be positive");
+    if (!std::isfinite(norm2(p.position)) || !std::isfinite(norm2(p.velocity)) ||
+        !std::isfinite(norm2(p.angularVelocity)))
+      fail("particle " + std::to_string(i) + ": position and velocities must be finite");
   }
   for (const PlaneWall& wall : scene.walls) {
     if (wall.material < 0 || wall.material >= nm)
@@ -436,8 +441,10 @@ void Simulation::Impl::buildList() {
   const bool keepHistory = hasFriction;
   std::swap(nbrStart, oldStart);
   std::swap(nbrJ, oldJ);
-  if (keepHistory)
+  if (keepHistory) {
     std::swap(history, oldHistory);
+    std::swap(contactFlag, oldContactFlag);
+  }
   nbrStart.assign(n + 1, 0);
   nbrJ.clear();
   nbrShift.clear();
@@ -513,12 +520,13 @@ void Simulation::Impl::buildList() {
     // Carry the tangential springs over: a pair may now be listed under the other particle
     // (then the spring, defined as the displacement of j relative to i, changes sign).
     history.assign(nbrJ.size(), Vec3{});
+    contactFlag.assign(nbrJ.size(), 0);
     if (!oldStart.empty()) {
       const auto findOld = [&](std::uint32_t a, std::uint32_t b, Vec3& out) {
         for (std::uint32_t k = oldStart[a]; k < oldStart[a + 1]; ++k)
           if (oldJ[k] == b) {
             out = oldHistory[k];
-            return true;
+            return oldContactFlag[k] != 0;
           }
         return false;
       };
@@ -527,10 +535,13 @@ void Simulation::Impl::buildList() {
         for (std::uint32_t k = nbrStart[i]; k < nbrStart[i + 1]; ++k) {
           const std::uint32_t oj = static_cast<std::uint32_t>(order[nbrJ[k]]);
           Vec3 h;
-          if (findOld(oi, oj, h))
+          if (findOld(oi, oj, h)) {
             history[k] = h;
-          else if (findOld(oj, oi, h))
+            contactFlag[k] = 1;
+          } else if (findOld(oj, oi, h)) {
             history[k] = -h;
+            contactFlag[k] = 1;
+          }
         }
       }
     }
@@ -547,6 +558,7 @@ void Simulation::Impl::buildList() {
   }
   candidateStride = longest + 8;
   candidates.resize(candidateStride * static_cast<std::size_t>(threads));
+  flagScratch.resize(candidateStride * static_cast<std::size_t>(threads));
   // Balance threads by pair count.
   threadBegin.assign(static_cast<std::size_t>(threads) + 1, n);
   threadBegin[0] = 0;
@@ -669,6 +681,10 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
   const std::uint32_t* js = nbrJ.data();
   const std::uint8_t* shifts = nbrShift.data();
   Vec3* hist = Friction ? history.data() : nullptr;
+  std::uint8_t* touching = Friction ? contactFlag.data() : nullptr;
+  std::uint8_t* wasTouching =
+      Friction ? flagScratch.data() + candidateStride * static_cast<std::size_t>(omp_get_thread_num())
+               : nullptr;
   const double step = dt;
   const double reachExtra = Vdw ? hCut : 0.0;
   const EntryConstants* constants = entryConstants.data();
@@ -678,17 +694,21 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
     const double ri = rs[i];
     const MaterialPair* row = table + mat[i] * nMat;
     Vec3 fi{}, ti{};
-    // Pass 1 (branch-free): select the entries within reach; springs of the others are reset.
+    // Pass 1 (branch-free): select the entries within reach.
     std::uint32_t m = 0;
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = js[k];
       const Vec3 d = xs[j] + shiftOf[shifts[k]] - xi;
       const double reach = ri + rs[j] + reachExtra;
       const bool near = norm2(d) < reach * reach;
+      if constexpr (Friction) {
+        // Springs are valid only where touching[k] is set; it is cleared here and set again in
+        // pass 2 for the pairs still in contact, so separated pairs restart from zero.
+        wasTouching[m] = touching[k];
+        touching[k] = 0;
+      }
       cand[m] = k;
       m += near ? 1u : 0u;
-      if constexpr (Friction)
-        hist[k] = hist[k] * (near ? 1.0 : 0.0);
     }
     // Pass 2: the interacting pairs.
     for (std::uint32_t c = 0; c < m; ++c) {
@@ -723,7 +743,7 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
         const double absFn = std::max(fn, 0.0); // no friction from the tensile damping tail
         if constexpr (Friction) {
           const Vec3 vt = vrel - nrm * vn;
-          Vec3 spring = hist[k];
+          Vec3 spring = wasTouching[c] ? hist[k] : Vec3{};
           spring -= nrm * dot(spring, nrm); // keep it in the current tangent plane
           spring += vt * step;
           const double kt = mp.shear8G * sq;
@@ -735,6 +755,7 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
             ft = spring * kt;
           }
           hist[k] = spring;
+          touching[k] = 1;
           force += ft;
           const Vec3 nxf = cross(nrm, ft);
           ti += nxf * ri;
@@ -750,8 +771,6 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
           ti -= m;
           tOut[j] += m;
         }
-      } else if constexpr (Friction) {
-        hist[k] = Vec3{};
       }
       fi += force;
       fOut[j] -= force;
