@@ -1,0 +1,525 @@
+// Suite `stability`: hard cases that must stay finite and bounded, or stop with a clear diagnostic.
+// Each case reports pass or fail with the quantity that shows it, and the diagnostic text when the
+// code under test stopped. "Clear diagnostic" is checked mechanically: the exception is of the
+// documented type and its message names what the case provokes (e.g. "Mach", the particle index).
+//
+// Cases (issue 6 item 4):
+//   lbm_tau_0505_re100_{trt,bgk}  LBM (the coupled model) on a simple-cubic cell at tau = 0.505, Re = 100
+//   lbm_mach_rejected_{units,permeability}  a Mach number above the 0.1 limit must be rejected, by the
+//                                 unit conversion's check and on the `permeability` command's path
+//   pnm_sc_coplanar               PNM on an SC lattice (every Delaunay cell degenerate: cospherical
+//                                 points, slivers and coplanar tetrahedra)
+//   pnm_isolated_pore             PNM with a pore whose four throats are closed by overlapping spheres
+//   dem_particles_leave_top       particles shot out of the top of an open bed
+//   dem_large_overlap             two spheres overlapping 30 % of the radius (dem::InstabilityError)
+//   dem_vdw_contact               van der Waals at h = 0 and in contact (h_min clamp, paper Eq. 3)
+//   dem_rayleigh_limit            a settling bed at dt = 1.0 dt_Rayleigh (the paper uses 0.2)
+//   pnm_inertial_high_u           the inertial throat term (paper Eq. 5) at U = 20 m/s (Re ~ 3000)
+// --quick shrinks sizes and durations; the full mode runs larger systems and longer.
+#include "dem/InstabilityError.hpp"
+#include "dem/PackingGenerator.hpp"
+#include "dem/Simulation.hpp"
+#include "dempnm/Permeability.hpp"
+#include "harness/Suite.hpp"
+#include "harness/suites/Suites.hpp"
+#include "lbm/LbmCoupling.hpp"
+#include "lbm/Permeability.hpp"
+#include "lbm/Units.hpp"
+#include "reference/beetstra/beetstra.hpp"
+#include "reference/ergun/ergun.hpp"
+#include "reference/rayleigh/rayleigh.hpp"
+#include "reference/van_der_waals/van_der_waals.hpp"
+#include "reference/zick_homsy/zick_homsy.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <sys/resource.h>
+#include <vector>
+
+namespace harness {
+namespace {
+
+// A case's verdict and the text shown in the report.
+struct Verdict {
+  bool pass = false;
+  std::string detail; // the quantity, or the diagnostic the code stopped with
+};
+
+bool containsNoCase(const std::string& text, const std::string& word) {
+  auto lower = [](std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+  };
+  return lower(text).find(lower(word)) != std::string::npos;
+}
+
+bool allFinite(std::span<const dem::Vec3> v) {
+  return std::all_of(v.begin(), v.end(), [](const dem::Vec3& x) {
+    return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z);
+  });
+}
+
+std::string fmtNumber(double v, int precision = 4) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+// Runs `body`, which fills the case's metrics and returns the verdict; any exception that escapes is
+// a failure reported with its message (a case that expects an exception catches it itself).
+CaseResult runCase(const std::string& name, const std::string& method,
+                   const std::function<Verdict(CaseResult&)>& body, std::vector<std::string>& details) {
+  CaseResult c;
+  c.name = name;
+  c.method = method;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  Verdict v;
+  try {
+    v = body(c);
+  } catch (const std::exception& e) {
+    v = {false, std::string("unexpected exception: ") + e.what()};
+  }
+  c.pass = v.pass;
+  c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  c.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  c.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  details.push_back(v.detail);
+  return c;
+}
+
+// SC unit cell of one sphere, periodic on all axes, at solid fraction phi.
+dem::PermeabilityProblem simpleCubicProblem(double phi, double diameter, int cells) {
+  const double cell = dem::latticeCellSize(dem::Lattice::SimpleCubic, diameter / 2.0, phi);
+  dem::PermeabilityProblem problem;
+  problem.packing =
+      dem::latticePacking(dem::Lattice::SimpleCubic, {cells, cells, cells}, diameter / 2.0, cell);
+  problem.axis = 2;
+  problem.viscosity = 1.8e-5;
+  problem.density = 1.2;
+  return problem;
+}
+
+dem::Material glass() {
+  dem::Material m;
+  m.name = "glass";
+  m.density = 2500.0;
+  m.youngModulus = 1e7; // the paper's softened modulus (Table 1)
+  m.poissonRatio = 0.25;
+  m.restitution = 0.9;
+  m.slidingFriction = 0.2;
+  return m;
+}
+
+dem::Scene emptyScene(const dem::Box& box, std::array<bool, 3> periodic) {
+  dem::Scene s;
+  s.sourcePath = "stability-suite";
+  s.domain.box = box;
+  s.domain.periodic = periodic;
+  s.materials.push_back(glass());
+  s.effects.hertzMindlin = dem::HertzMindlinEffect{};
+  return s;
+}
+
+// --- LBM ---------------------------------------------------------------------------------------------
+
+Verdict lbmLowTau(CaseResult& c, lbm::Collision collision, bool quick) {
+  // One fixed sphere in a periodic SC cell (phi = 0.216) driven by a body force sized for Re = 100
+  // (Re = rho U_s d / mu with U_s = 0.1 m/s, d = 1 cm, so mu = 1.2e-5 Pa s), at tau = 0.505 through the
+  // coupled model (lbm::LbmCoupling, the one the periodic-cell suite uses). The force is sized with
+  // the BVK total-force correlation, an estimate only: this case checks stability, not accuracy.
+  const double phi = 0.216, d = 0.01, rho = 1.2, us = 0.1, re = 100.0, mu = rho * us * d / re;
+  const int cellsPerSide = quick ? 16 : 24;
+  const long steps = quick ? 4000 : 40000;
+  const double side = dem::latticeCellSize(dem::Lattice::SimpleCubic, d / 2.0, phi);
+  lbm::LbmCouplingOptions o;
+  o.box = {{0, 0, 0}, {side, side, side}};
+  o.diameter = d;
+  o.resolution = cellsPerSide * d / side;
+  o.viscosity = mu;
+  o.density = rho;
+  o.tau = 0.505;
+  o.collision = collision;
+  const double forcePerSphere = 3.0 * M_PI * mu * d * us * reference::beetstra::totalForceK(phi, re);
+  o.bodyForce = {0.0, 0.0, forcePerSphere / (side * side * side)};
+  c.params = {{"tau", o.tau},
+              {"reynolds_target", re},
+              {"cells_per_diameter", o.resolution},
+              {"phi", phi},
+              {"steps", static_cast<double>(steps)}};
+  const std::vector<dem::Vec3> centre{{side / 2, side / 2, side / 2}}, zero{{0, 0, 0}};
+  const std::vector<double> radius{d / 2};
+  std::vector<dem::Vec3> force(1), torque(1);
+  try {
+    lbm::LbmCoupling model(o);
+    for (long n = 0; n < steps; ++n)
+      model.exchange(dem::ParticleStateView{centre, zero, zero, radius, n * model.fluidTimeStep()}, force,
+                     torque);
+    const dem::Vec3 u = model.meanFluidVelocity();
+    const double eps = 1.0 - phi;
+    const double reReached = rho * eps * u.z * d / mu;
+    for (const auto& [key, value] : model.diagnostics())
+      c.metrics["diag_" + key] = value;
+    c.metrics["reynolds_reached"] = reReached;
+    c.metrics["force_z_n"] = force[0].z;
+    const bool finite = std::isfinite(u.z) && std::isfinite(force[0].z) && std::fabs(reReached) < 10.0 * re;
+    return {finite, "after " + std::to_string(steps) + " steps: Re = " + fmtNumber(reReached) +
+                        " (developing towards 100), force " + fmtNumber(force[0].z) + " N, " +
+                        (finite ? "finite and bounded" : "NOT finite or unbounded")};
+  } catch (const std::runtime_error& e) {
+    c.metrics["stopped"] = 1.0;
+    return {containsNoCase(e.what(), "step"), std::string("stopped: ") + e.what()};
+  } catch (const std::invalid_argument& e) {
+    c.metrics["rejected"] = 1.0;
+    return {containsNoCase(e.what(), "tau"), std::string("rejected up front: ") + e.what()};
+  }
+}
+
+Verdict lbmMachRejectedUnits(CaseResult& c) {
+  // The unit conversion's stability check (lbm::Units::checkStability): a peak speed of Mach 0.3 must
+  // be refused with a message naming the Mach number.
+  const double dx = 1e-3, tau = 0.8, nu = 1.5e-5;
+  const lbm::Units units(dx, tau, nu, 1.2);
+  const double peak = 0.3 / std::sqrt(3.0) * units.velocityToSi(1.0);
+  c.params = {{"mach", 0.3}, {"tau", tau}};
+  try {
+    units.checkStability(lbm::Collision::Trt, peak, "the drive");
+    return {false, "NOT rejected: Units::checkStability accepted Mach 0.3"};
+  } catch (const std::invalid_argument& e) {
+    return {containsNoCase(e.what(), "mach"), std::string("rejected: ") + e.what()};
+  }
+}
+
+Verdict lbmMachRejectedPermeability(CaseResult& c) {
+  // The user-facing path (`porebench permeability --fluid lbm`): an SC cell of 6 lattice cells per
+  // side (4.47 cells per diameter), tau = 2 (nu = 0.5 lu) and Re = 1 ask for U_s = Re nu / d = 0.11 lu,
+  // a superficial Mach number of 0.19 and higher local peaks: above the 0.1 limit of physics.md 5.6,
+  // so it must be refused (or stopped naming the Mach number).
+  const double d = 0.01, phi = 0.216;
+  dem::PermeabilityProblem problem = simpleCubicProblem(phi, d, 1);
+  const double side = dem::latticeCellSize(dem::Lattice::SimpleCubic, d / 2.0, phi);
+  lbm::LbmOptions o;
+  o.tau = 2.0;
+  o.reynolds = 1.0;
+  o.resolution = 6.0 * d / side;
+  o.maxSteps = 20000;
+  const double uLattice = o.reynolds * (o.tau - 0.5) / 3.0 / o.resolution;
+  c.params = {{"reynolds", o.reynolds}, {"tau", o.tau}, {"cells_per_diameter", o.resolution}};
+  c.metrics["superficial_mach_requested"] = uLattice * std::sqrt(3.0);
+  try {
+    const dem::PermeabilityResult r = lbm::computePermeability(problem, o);
+    double reached = 0.0;
+    for (const auto& [key, value] : r.diagnostics)
+      if (key == "superficial_velocity_lu")
+        reached = value * std::sqrt(3.0);
+    c.metrics["superficial_mach_reached"] = reached;
+    return {false, "NOT rejected: ran at superficial Mach " + fmtNumber(reached) + " (requested " +
+                       fmtNumber(uLattice * std::sqrt(3.0)) + ") to k/d^2 = " + fmtNumber(r.k_over_d2)};
+  } catch (const std::exception& e) {
+    return {containsNoCase(e.what(), "mach"), std::string("stopped: ") + e.what()};
+  }
+}
+
+// --- PNM ---------------------------------------------------------------------------------------------
+
+Verdict pnmSimpleCubic(CaseResult& c, bool quick) {
+  const double phi = 0.4, d = 0.01;
+  dem::PermeabilityProblem problem = simpleCubicProblem(phi, d, quick ? 3 : 6);
+  const dem::PermeabilityResult r = dempnm::computePermeability(problem, {});
+  const bool finite =
+      std::isfinite(r.permeability_m2) && r.permeability_m2 > 0.0 && std::isfinite(r.force_balance_rel_error);
+  c.params = {{"phi", phi}, {"spheres", static_cast<double>(problem.packing.size())}};
+  c.metrics = {{"k_over_d2", r.k_over_d2},
+               {"k_over_d2_zick_homsy", reference::zick_homsy::permeabilityOverD2(phi)},
+               {"ratio_to_zick_homsy", r.k_over_d2 / reference::zick_homsy::permeabilityOverD2(phi)},
+               {"force_balance_rel_error", r.force_balance_rel_error}};
+  for (const auto& [key, value] : r.diagnostics)
+    c.metrics["diag_" + key] = value;
+  return {finite, "k/d^2 = " + fmtNumber(r.k_over_d2) + " (Zick-Homsy " +
+                      fmtNumber(reference::zick_homsy::permeabilityOverD2(phi)) + "), force balance error " +
+                      fmtNumber(r.force_balance_rel_error)};
+}
+
+Verdict pnmIsolatedPore(CaseResult& c) {
+  // A random bed with, at its centre, four spheres at the vertices of a regular tetrahedron of side
+  // 1.7 R: each face triangle is covered by its three discs (covering needs side <= sqrt(3) R), so
+  // the pore inside has no open throat. The solve must exclude it, not fail on a singular matrix.
+  const double d = 0.01, r = d / 2.0, side = 1.7 * r;
+  const dem::Box box{{0, 0, 0}, {5 * d, 5 * d, 5 * d}};
+  dem::Packing packing = dem::randomPacking(box, {true, true, false}, 0.5, r, 0.0, 7);
+  const dem::Vec3 centre{2.5 * d, 2.5 * d, 2.5 * d};
+  dem::Packing withCluster = packing;
+  withCluster.centre.clear();
+  withCluster.radius.clear();
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    if (dem::norm(packing.centre[i] - centre) > 2.2 * d) {
+      withCluster.centre.push_back(packing.centre[i]);
+      withCluster.radius.push_back(packing.radius[i]);
+    }
+  const double a = side / std::sqrt(8.0); // vertices (+-a, +-a, +-a) with an even number of minus signs
+  for (const dem::Vec3& v :
+       {dem::Vec3{a, a, a}, dem::Vec3{a, -a, -a}, dem::Vec3{-a, a, -a}, dem::Vec3{-a, -a, a}}) {
+    withCluster.centre.push_back(centre + v);
+    withCluster.radius.push_back(r);
+  }
+  dem::PermeabilityProblem problem;
+  problem.packing = withCluster;
+  problem.axis = 2;
+  const dem::PermeabilityResult res = dempnm::computePermeability(problem, {});
+  const bool finite = std::isfinite(res.permeability_m2) && res.permeability_m2 > 0.0;
+  c.params = {{"spheres", static_cast<double>(withCluster.size())}, {"cluster_side_over_r", side / r}};
+  c.metrics["k_over_d2"] = res.k_over_d2;
+  double isolated = -1.0;
+  for (const auto& [key, value] : res.diagnostics) {
+    c.metrics["diag_" + key] = value;
+    if (containsNoCase(key, "isolated") || containsNoCase(key, "excluded") ||
+        containsNoCase(key, "disconnected"))
+      isolated = std::max(isolated, value);
+  }
+  if (isolated < 0.0)
+    return {false, "k/d^2 = " + fmtNumber(res.k_over_d2) + ": the PNM reports no isolated-pore count"};
+  if (isolated == 0.0)
+    return {false,
+            "k/d^2 = " + fmtNumber(res.k_over_d2) +
+                " but the closed pore was not isolated (isolated pores 0): probably its fully covered "
+                "throats keep a positive fluid area (the triple overlap of the three discs not subtracted)"};
+  return {finite, "k/d^2 = " + fmtNumber(res.k_over_d2) + ", isolated pores " + fmtNumber(isolated) +
+                      (finite ? ", finite" : ", NOT finite")};
+}
+
+Verdict pnmInertialHighVelocity(CaseResult& c, bool quick) {
+  const double d = 2.5e-3, u = 20.0;
+  const dem::Box box{{0, 0, 0}, {5 * d, 5 * d, (quick ? 6 : 12) * d}};
+  dem::PermeabilityProblem problem;
+  problem.packing = dem::randomPacking(box, {true, true, false}, 0.41, d / 2.0, 0.0, 11);
+  problem.axis = 2;
+  problem.viscosity = 1.8e-5;
+  problem.density = 1.2;
+  dempnm::PnmOptions o;
+  o.inertial = true;
+  const double eps = dem::porosity(problem.packing);
+  const double ergun =
+      reference::ergun::pressureGradient(u, eps, d, problem.viscosity, problem.density).total() *
+      box.size().z;
+  o.pressureDrop = ergun;
+  const dempnm::FluxControlResult fc = dempnm::solveForSuperficialVelocity(problem, u, o);
+  const double re = problem.density * u * d / problem.viscosity;
+  c.params = {{"superficial_velocity_m_s", u}, {"reynolds", re}};
+  c.metrics = {{"pressure_drop_pa", fc.pressureDrop},
+               {"ratio_to_ergun", fc.pressureDrop / ergun},
+               {"iterations", static_cast<double>(fc.iterations)},
+               {"converged", fc.converged ? 1.0 : 0.0},
+               {"u_reached_m_s", fc.superficialVelocity}};
+  const bool ok = fc.converged && std::isfinite(fc.pressureDrop) && fc.pressureDrop > 0.0;
+  return {ok, "dP = " + fmtNumber(fc.pressureDrop) + " Pa (" + fmtNumber(fc.pressureDrop / ergun) +
+                  " x Ergun) after " + std::to_string(fc.iterations) + " iterations" +
+                  (fc.converged ? "" : ", NOT converged")};
+}
+
+// --- DEM ---------------------------------------------------------------------------------------------
+
+Verdict demLargeOverlap(CaseResult& c) {
+  const double r = 1e-3;
+  dem::Scene s = emptyScene({{-5 * r, -5 * r, -5 * r}, {5 * r, 5 * r, 5 * r}}, {false, false, false});
+  const double overlap = 0.3 * r;
+  dem::ParticleInit a, b;
+  a.position = {0, 0, 0};
+  b.position = {2 * r - overlap, 0, 0};
+  a.radius = b.radius = r;
+  s.particles = {a, b};
+  s.run.rayleighFraction = 0.2;
+  s.run.duration = 1e-3;
+  c.params = {{"overlap_over_radius", overlap / r}};
+  try {
+    dem::Simulation sim(s);
+    sim.runFor(1e-4);
+    return {false, "NOT stopped: ran to t = " + fmtNumber(sim.time()) + " s, max overlap " +
+                       fmtNumber(sim.maxOverlapFraction())};
+  } catch (const dem::InstabilityError& e) {
+    c.metrics["step"] = static_cast<double>(e.step());
+    c.metrics["particle"] = static_cast<double>(e.particle());
+    const bool clear = e.particle() <= 1 && containsNoCase(e.what(), "overlap");
+    return {clear, std::string("InstabilityError: ") + e.what()};
+  }
+}
+
+Verdict demVanDerWaalsContact(CaseResult& c) {
+  // Paper Table 1 particles: d = 96 um, H_a = 6.5e-21 J, h_min = 1 nm. Two spheres exactly touching
+  // (h = 0, no overlap, no elastic force): the force must be the clamped Eq. 3 at h_min.
+  const double r = 48e-6, ha = 6.5e-21, hMin = 1e-9;
+  dem::Scene s = emptyScene({{-10 * r, -10 * r, -10 * r}, {10 * r, 10 * r, 10 * r}}, {false, false, false});
+  s.effects.vanDerWaals = dem::VanDerWaalsEffect{ha, hMin, 1e-6};
+  dem::ParticleInit a, b;
+  a.position = {-r, 0, 0};
+  b.position = {r, 0, 0};
+  a.radius = b.radius = r;
+  s.particles = {a, b};
+  s.run.timeStep = 1e-12; // one tiny step: positions do not change measurably
+  s.run.duration = 1e-12;
+  dem::Simulation sim(s);
+  sim.step();
+  const double expected = reference::van_der_waals::clampedForce(0.0, r, r, ha, hMin, 1e-6);
+  const double fx = sim.forces()[0].x; // attraction pulls particle 0 towards +x
+  c.params = {{"hamaker_j", ha}, {"h_min_m", hMin}, {"gap_m", 0.0}};
+  c.metrics = {{"force_n", fx}, {"reference_force_n", expected}, {"ratio", fx / expected}};
+  const bool ok = allFinite(sim.forces()) && std::fabs(fx / expected - 1.0) <= 0.01;
+  return {ok, "F = " + fmtNumber(fx) + " N against Eq. 3 at h_min " + fmtNumber(expected) + " N"};
+}
+
+Verdict demParticlesLeaveTop(CaseResult& c, bool quick) {
+  // An open-topped column (floor wall, periodic x and y, no lid): every particle starts with 3 m/s
+  // upward, so most leave through the top of the domain box during the run.
+  const double r = 1e-3;
+  const dem::Box box{{0, 0, 0}, {10 * r, 10 * r, 20 * r}};
+  dem::Scene s = emptyScene(box, {true, true, false});
+  s.effects.gravity = dem::GravityEffect{};
+  s.walls.push_back(dem::PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, 0});
+  const dem::Packing loose = dem::loosePacking(box, {true, true, false}, r, 0.0, 3, 0.2);
+  for (std::size_t i = 0; i < loose.size(); ++i) {
+    dem::ParticleInit p;
+    p.position = loose.centre[i];
+    p.radius = loose.radius[i];
+    p.velocity = {0, 0, 3.0};
+    s.particles.push_back(p);
+  }
+  s.run.rayleighFraction = 0.2;
+  const double duration = quick ? 0.02 : 0.1;
+  s.run.duration = duration;
+  c.params = {{"particles", static_cast<double>(s.particles.size())}, {"duration_s", duration}};
+  try {
+    dem::Simulation sim(s);
+    sim.run();
+    std::size_t above = 0;
+    for (const dem::Vec3& x : sim.positions())
+      above += x.z > box.hi.z ? 1 : 0;
+    const bool finite = allFinite(sim.positions()) && allFinite(sim.velocities());
+    c.metrics = {{"particles_above_top", static_cast<double>(above)},
+                 {"kinetic_energy_j", sim.kineticEnergy()}};
+    return {finite, std::to_string(above) + " of " + std::to_string(sim.size()) +
+                        " particles above the top, state " + (finite ? "finite" : "NOT finite")};
+  } catch (const dem::InstabilityError& e) {
+    c.metrics["particle"] = static_cast<double>(e.particle());
+    return {true, std::string("stopped with a diagnostic: ") + e.what()};
+  }
+}
+
+Verdict demRayleighLimit(CaseResult& c, bool quick) {
+  // A bed settling under gravity at dt = 1.0 dt_R (five times the paper's 0.2). Bounded means the
+  // kinetic energy never exceeds the potential energy released by the fall (sum m g z0), and the
+  // final overlaps stay below the 5 % instability limit; a stop must name step and particle.
+  const double r = 1e-3;
+  const dem::Box box{{0, 0, 0}, {8 * r, 8 * r, (quick ? 16 : 32) * r}};
+  dem::Scene s = emptyScene(box, {true, true, false});
+  s.effects.gravity = dem::GravityEffect{};
+  s.walls.push_back(dem::PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, 0});
+  const dem::Packing loose = dem::loosePacking(box, {true, true, false}, r, 0.1, 5, 0.25);
+  double potential = 0.0;
+  const double mass = glass().density * 4.0 / 3.0 * M_PI;
+  for (std::size_t i = 0; i < loose.size(); ++i) {
+    dem::ParticleInit p;
+    p.position = loose.centre[i];
+    p.radius = loose.radius[i];
+    s.particles.push_back(p);
+    potential += mass * std::pow(p.radius, 3) * 9.81 * p.position.z;
+  }
+  s.run.rayleighFraction = 1.0;
+  s.run.duration = quick ? 0.05 : 0.2;
+  const double dtR =
+      reference::rayleigh::timeStep(r * 0.9, glass().density, glass().youngModulus, glass().poissonRatio);
+  c.params = {{"rayleigh_fraction", 1.0},
+              {"particles", static_cast<double>(s.particles.size())},
+              {"rayleigh_step_s", dtR}};
+  try {
+    dem::Simulation sim(s);
+    double maxKinetic = 0.0;
+    sim.runFor(
+        s.run.duration,
+        [&](const dem::Simulation& state) { maxKinetic = std::max(maxKinetic, state.kineticEnergy()); },
+        s.run.duration / 100.0);
+    c.metrics = {{"max_kinetic_over_potential", maxKinetic / potential},
+                 {"final_max_overlap_fraction", sim.maxOverlapFraction()},
+                 {"time_step_s", sim.timeStep()}};
+    const bool bounded =
+        maxKinetic <= potential && sim.maxOverlapFraction() < 0.05 && allFinite(sim.positions());
+    return {bounded, "max KE / released PE = " + fmtNumber(maxKinetic / potential) + ", final max overlap " +
+                         fmtNumber(sim.maxOverlapFraction())};
+  } catch (const dem::InstabilityError& e) {
+    c.metrics["step"] = static_cast<double>(e.step());
+    c.metrics["particle"] = static_cast<double>(e.particle());
+    return {containsNoCase(e.what(), "step"), std::string("stopped with a diagnostic: ") + e.what()};
+  }
+}
+
+class StabilitySuite final : public Suite {
+public:
+  std::string name() const override { return "stability"; }
+  std::string description() const override {
+    return "Hard cases (LBM at tau = 0.505, Mach limit, degenerate and isolated pores, large overlaps, vdW "
+           "at "
+           "h -> 0, the Rayleigh limit, particles leaving a bed, the inertial throat term at high U) that "
+           "must "
+           "stay finite or stop with a clear diagnostic";
+  }
+
+  SuiteResult run(const SuiteContext& context) override {
+    const bool quick = context.quick;
+    SuiteResult out;
+    out.suite = name();
+    std::vector<std::string> details;
+    out.cases.push_back(runCase(
+        "lbm_tau_0505_re100_trt", "lbm",
+        [&](CaseResult& c) { return lbmLowTau(c, lbm::Collision::Trt, quick); }, details));
+    out.cases.push_back(runCase(
+        "lbm_tau_0505_re100_bgk", "lbm",
+        [&](CaseResult& c) { return lbmLowTau(c, lbm::Collision::Bgk, quick); }, details));
+    out.cases.push_back(runCase("lbm_mach_rejected_units", "lbm", lbmMachRejectedUnits, details));
+    out.cases.push_back(
+        runCase("lbm_mach_rejected_permeability", "lbm", lbmMachRejectedPermeability, details));
+    out.cases.push_back(runCase(
+        "pnm_sc_coplanar", "pnm", [&](CaseResult& c) { return pnmSimpleCubic(c, quick); }, details));
+    out.cases.push_back(runCase("pnm_isolated_pore", "pnm", pnmIsolatedPore, details));
+    out.cases.push_back(runCase(
+        "pnm_inertial_high_u", "pnm", [&](CaseResult& c) { return pnmInertialHighVelocity(c, quick); },
+        details));
+    out.cases.push_back(runCase("dem_large_overlap", "dem", demLargeOverlap, details));
+    out.cases.push_back(runCase("dem_vdw_contact", "dem", demVanDerWaalsContact, details));
+    out.cases.push_back(runCase(
+        "dem_particles_leave_top", "dem", [&](CaseResult& c) { return demParticlesLeaveTop(c, quick); },
+        details));
+    out.cases.push_back(runCase(
+        "dem_rayleigh_limit", "dem", [&](CaseResult& c) { return demRayleighLimit(c, quick); }, details));
+
+    std::ostringstream md;
+    md << "## Cases\n\nEach case must stay finite and bounded or stop with a diagnostic that names what went "
+          "wrong. The quantity column is what decided the verdict.\n\n| case | verdict | quantity or "
+          "diagnostic "
+          "|\n|---|---|---|\n";
+    for (std::size_t i = 0; i < out.cases.size(); ++i) {
+      std::string detail = details[i];
+      std::replace(detail.begin(), detail.end(), '|', '/');
+      std::replace(detail.begin(), detail.end(), '\n', ' ');
+      md << "| " << out.cases[i].name << " | " << (out.cases[i].pass.value_or(false) ? "pass" : "FAIL")
+         << " | " << detail << " |\n";
+    }
+    out.markdown = md.str();
+    return out;
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Suite> makeStabilitySuite() {
+  return std::make_unique<StabilitySuite>();
+}
+
+} // namespace harness
