@@ -306,7 +306,10 @@ public:
       maxErrInertial = std::max(maxErrInertial, metrics::relativeError(fc.pressureDrop, ergunDp(u)));
       maxErrViscous = std::max(maxErrViscous, metrics::relativeError(dpLinear, ergunViscousDp(u)));
     }
+    CaseResult inertialCurve, viscousCurve; // carry the timings into the cases below
+    sweepClock.stamp(inertialCurve);
     {
+      Stopwatch linearityClock;
       // The viscous network is linear: flux control at the largest U must give dP = mu U H / k.
       dempnm::PnmOptions opts;
       opts.inertial = false;
@@ -315,9 +318,10 @@ public:
       const dempnm::FluxControlResult fc = dempnm::solveForSuperficialVelocity(problem, u, opts, control);
       maxLinearity = metrics::relativeError(fc.pressureDrop, p.viscosity * u * height / permeability);
       allConverged = allConverged && fc.converged;
+      linearityClock.stamp(viscousCurve);
     }
     {
-      CaseResult c;
+      CaseResult c = inertialCurve;
       c.name = "dp_curve_inertial_network_vs_ergun";
       c.method = "pnm";
       c.params = {{"points", static_cast<double>(velocity.size())},
@@ -325,22 +329,25 @@ public:
                   {"u_max_m_s", velocity.back()}};
       c.metrics = {{"max_rel_error", maxErrInertial},
                    {"max_flux_control_iterations", *std::max_element(iterations.begin(), iterations.end())}};
-      c.reference = ReferenceValue{0.0, ergunSource + ", dP = -dp/dx H"};
+      c.metrics["dp_at_u_max_pa"] = dpInertial.back();
+      c.reference = ReferenceValue{dpErgun.back(), ergunSource + ", dP = -dp/dx H at the largest U (Pa)"};
       c.tolerance = curveTolerance;
       c.pass = maxErrInertial <= curveTolerance && allConverged;
-      sweepClock.stamp(c);
       c.effects = {"inertial_throat_term"};
       out.cases.push_back(c);
     }
     {
-      CaseResult c;
+      CaseResult c = viscousCurve;
       c.name = "dp_curve_viscous_network_vs_ergun_viscous_term";
       c.method = "pnm";
       c.params = {{"points", static_cast<double>(velocity.size())}};
       c.metrics = {{"max_rel_error", maxErrViscous},
                    {"linearity_rel_error", maxLinearity},
                    {"dp_ratio_to_full_ergun_at_u_max", dpViscous.back() / dpErgun.back()}};
-      c.reference = ReferenceValue{0.0, "Ergun 1952 viscous (Blake-Kozeny, 150) term at the bed's porosity"};
+      c.metrics["dp_at_u_max_pa"] = dpViscous.back();
+      c.reference = ReferenceValue{
+          dpErgunViscous.back(),
+          "Ergun 1952 viscous (Blake-Kozeny, 150) term at the bed's porosity, at the largest U (Pa)"};
       c.tolerance = curveTolerance;
       // The linearity check is exact up to the flux-control tolerance (1e-6 relative).
       c.pass = maxErrViscous <= curveTolerance && maxLinearity <= 1e-5;
