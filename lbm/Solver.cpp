@@ -261,9 +261,18 @@ private:
   }
 
   // Step 2 of Solver.hpp: bounced populations into the solid slots, and momentum exchange.
+  // Each link writes its own solid slot and reads only fluid slots, so links run in parallel;
+  // forces go to per-thread accumulators (OpenMP array reduction) and are summed after.
   void bounceBack(const std::vector<Link>& links, bool particles) {
     const auto& own = geometry_.owners();
-    for (const Link& l : links) {
+    const std::size_t np = particles ? spheres_.size() : 0;
+    const long long nl = static_cast<long long>(links.size());
+    std::vector<double> acc(6 * np + 3, 0.0);
+    double* accp = acc.data();
+    const std::size_t accn = acc.size();
+#pragma omp parallel for schedule(static) reduction(+ : accp[:accn]) if (nl >= 20000)
+    for (long long k = 0; k < nl; ++k) {
+      const Link& l = links[k];
       if (own[l.fluid] != Geometry::Fluid)
         continue; // a wall link whose fluid node a particle now covers
       const int i = l.dir, o = opposite(i);
@@ -286,11 +295,28 @@ private:
       src_.pop(o)[l.solid] = Real_T(b);
       if (particles) {
         const dem::Vec3 f = (c - uw) * fi + (c + uw) * b;
-        force_[l.owner] += f;
-        torque_[l.owner] += dem::cross(l.arm, f);
+        const dem::Vec3 t = dem::cross(l.arm, f);
+        double* a = accp + 6 * l.owner;
+        a[0] += f.x;
+        a[1] += f.y;
+        a[2] += f.z;
+        a[3] += t.x;
+        a[4] += t.y;
+        a[5] += t.z;
       } else {
-        wallForce_ += c * (fi + b);
+        const dem::Vec3 f = c * (fi + b);
+        accp[0] += f.x;
+        accp[1] += f.y;
+        accp[2] += f.z;
       }
+    }
+    if (particles) {
+      for (std::size_t p = 0; p < np; ++p) {
+        force_[p] += dem::Vec3{acc[6 * p], acc[6 * p + 1], acc[6 * p + 2]};
+        torque_[p] += dem::Vec3{acc[6 * p + 3], acc[6 * p + 4], acc[6 * p + 5]};
+      }
+    } else {
+      wallForce_ += dem::Vec3{acc[0], acc[1], acc[2]};
     }
   }
 

@@ -15,6 +15,8 @@
 //           the buffer back one population at a time with non-temporal stores. At most two
 //           memory streams are live at any time, which keeps the hardware prefetchers effective.
 //   Fused:  (1)+(2) in one pass reading 19 source streams into the buffer, then (3).
+//   SplitPrefetch: Split, with the collision loop of chunk c issuing software prefetches (to L2)
+//           of the source lines chunk c + 1 will copy, so the reads overlap the arithmetic.
 // Collision (TRT/BGK), forcing (none/uniform Guo) and precision are compile-time policies.
 #pragma once
 
@@ -35,7 +37,7 @@
 
 namespace lbm {
 
-enum class KernelVariant { Direct, Split, Fused };
+enum class KernelVariant { Direct, Split, Fused, SplitPrefetch };
 
 struct AlignedFree {
   void operator()(void* p) const { std::free(p); }
@@ -206,13 +208,19 @@ inline void collideCell(Real_T* f, const Coll_T& coll, const Force_T& force) {
 }
 
 // Collide n cells of a structure-of-arrays buffer (population i at buf[i * len + k]), n a
-// multiple of the pack width and buf line aligned.
+// multiple of the pack width and buf line aligned. With `prefetch` (19 pointers), pack k also
+// prefetches line k of each population's next source block into L2.
 template <class Real_T, class Coll_T, class Force_T>
 inline void collideBuffer(Real_T* buf, std::size_t len, std::size_t n, const Coll_T& coll,
-                          const Force_T& force) {
+                          const Force_T& force, const Real_T* const* prefetch = nullptr) {
   using V = Pack<Real_T>;
   constexpr int W = PackOf<Real_T>::width;
   for (std::size_t k = 0; k < n; k += W) {
+    if (prefetch) {
+#pragma GCC unroll 19
+      for (int i = 0; i < d3q19::Q; ++i)
+        __builtin_prefetch(prefetch[i] + k, 0, 2);
+    }
     V f[d3q19::Q];
 #pragma GCC unroll 19
     for (int i = 0; i < d3q19::Q; ++i)
@@ -295,8 +303,14 @@ private:
 
 // Rows per chunk: enough to make each population's stream a few KiB long, few enough that the
 // 19-population buffer stays in L2.
+// Bytes of the per-thread chunk buffer (a tuning knob for bench/lbm_bench.cpp).
+inline std::size_t& chunkBufferBytes() {
+  static std::size_t bytes = 96 * 1024;
+  return bytes;
+}
+
 inline int chunkRows(const GridShape& g, std::size_t realBytes) {
-  const std::size_t target = 96 * 1024; // bytes of buffer
+  const std::size_t target = chunkBufferBytes();
   const std::size_t perRow = static_cast<std::size_t>(g.sx) * realBytes * d3q19::Q;
   int rows = static_cast<int>(std::max<std::size_t>(1, target / perRow));
   return std::min(rows, g.ny);
@@ -354,7 +368,8 @@ void sweepDirect(const PdfField<Real_T>& src, PdfField<Real_T>& dst, const Coll_
 
 template <class Real_T, class Coll_T, class Force_T>
 void sweepBuffered(const PdfField<Real_T>& src, PdfField<Real_T>& dst, const Coll_T& coll,
-                   const Force_T& force, SweepBuffers<Real_T>& buffers, bool fused) {
+                   const Force_T& force, SweepBuffers<Real_T>& buffers, bool fused,
+                   bool prefetchNext = false) {
   using namespace d3q19;
   const GridShape& g = src.shape();
   const int rows = chunkRows(g, sizeof(Real_T));
@@ -382,7 +397,18 @@ void sweepBuffered(const PdfField<Real_T>& src, PdfField<Real_T>& dst, const Col
             pullRow(buf + i * len + static_cast<std::size_t>(r) * g.sx, s + g.index(0, ys, zs), g.nx, cx[i]);
           }
         }
-        collideBuffer(buf, len, n, coll, force);
+        if (prefetchNext) {
+          const int cn = c + 1 < chunks ? c + 1 : c;
+          const int zn = cn / chunksPerPlane, yn = (cn % chunksPerPlane) * rows;
+          const Real_T* next[Q];
+          for (int i = 0; i < Q; ++i) {
+            const int ys = (yn - cy[i] + g.ny) % g.ny, zs = (zn - cz[i] + g.nz) % g.nz;
+            next[i] = src.pop(i) + g.index(0, ys, zs);
+          }
+          collideBuffer(buf, len, n, coll, force, next);
+        } else {
+          collideBuffer(buf, len, n, coll, force);
+        }
       } else {
         for (int r = 0; r < nr; ++r) {
           const Real_T* rowPtr[Q];
@@ -423,6 +449,9 @@ void sweep(KernelVariant v, const PdfField<Real_T>& src, PdfField<Real_T>& dst, 
     break;
   case KernelVariant::Fused:
     sweepBuffered(src, dst, coll, force, buffers, true);
+    break;
+  case KernelVariant::SplitPrefetch:
+    sweepBuffered(src, dst, coll, force, buffers, false, true);
     break;
   }
 }
