@@ -222,14 +222,14 @@ Relaxation relaxOverlaps(std::vector<Vec3>& x, const std::vector<double>& r, con
   const double cutoff = 2.0 * rmax + skin;
   std::vector<Vec3> v(n), f(n), xAtBuild;
   std::vector<std::pair<int, int>> pairs;
-  const auto project = [&](Vec3& p, double ri) {
+  // Periodic axes wrap; wall axes keep the centre inside the box (the walls themselves are soft,
+  // see the force loop) so that a sphere can never leave it.
+  const auto project = [&](Vec3& p) {
     for (int k = 0; k < 3; ++k) {
-      if (periodic[k]) {
+      if (periodic[k])
         p[k] -= len[k] * std::floor(p[k] / len[k]);
-      } else {
-        const double lo_k = std::min(ri, 0.5 * len[k]);
-        p[k] = std::clamp(p[k], lo_k, len[k] - lo_k);
-      }
+      else
+        p[k] = std::clamp(p[k], 0.0, len[k]);
     }
   };
   const auto rebuild = [&]() {
@@ -237,7 +237,7 @@ Relaxation relaxOverlaps(std::vector<Vec3>& x, const std::vector<double>& r, con
     xAtBuild = x;
   };
   for (std::size_t i = 0; i < n; ++i)
-    project(x[i], r[i]);
+    project(x[i]);
   rebuild();
   // FIRE parameters, Bitzek et al. 2006 (Table/text): N_min 5, f_inc 1.1, f_dec 0.5, alpha_0 0.1,
   // f_alpha 0.99; dt_max 10 dt_0 would be 1.0 here, capped at 0.2 for the contact stiffness 1.
@@ -263,6 +263,25 @@ Relaxation relaxOverlaps(std::vector<Vec3>& x, const std::vector<double>& r, con
       const Vec3 nrm = dist > 1e-12 ? d / dist : Vec3{1.0, 0.0, 0.0};
       f[i] -= nrm * overlap;
       f[j] += nrm * overlap;
+    }
+    // Walls on non-periodic axes: the same harmonic repulsion against the box faces.
+    for (int k = 0; k < 3; ++k) {
+      if (periodic[k])
+        continue;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double reach = r[i] + inflate;
+        const double below = reach - x[i][k], above = x[i][k] + reach - len[k];
+        if (below > 0.0) {
+          f[i][k] += below;
+          anyOverlap = true;
+          worstReal = std::max(worstReal, (r[i] - x[i][k]) / r[i]);
+        }
+        if (above > 0.0) {
+          f[i][k] -= above;
+          anyOverlap = true;
+          worstReal = std::max(worstReal, (x[i][k] + r[i] - len[k]) / r[i]);
+        }
+      }
     }
     if (!anyOverlap || worstReal < realTolerance) {
       out.converged = true;
@@ -297,7 +316,7 @@ Relaxation relaxOverlaps(std::vector<Vec3>& x, const std::vector<double>& r, con
       if (s2 > maxStep * maxStep)
         step = step * (maxStep / std::sqrt(s2));
       x[i] += step;
-      project(x[i], r[i] + inflate);
+      project(x[i]);
       maxMove2 = std::max(maxMove2, norm2(per.delta(xAtBuild[i], x[i])));
     }
     if (maxMove2 > 0.25 * skin * skin)
@@ -361,6 +380,11 @@ Packing randomPacking(const Box& box, std::array<bool, 3> periodic, double targe
   const Relaxation relax = relaxOverlaps(
       x, r, len, periodic, inflate, options.minGapFraction > 0.0 ? -1.0 : 0.5 * options.maxOverlapFraction,
       options.maxIterations);
+  // A converged state leaves wall overlaps below the tolerance; put the centres exactly inside.
+  for (std::size_t i = 0; i < count; ++i)
+    for (int k = 0; k < 3; ++k)
+      if (!periodic[k])
+        x[i][k] = std::clamp(x[i][k], r[i], len[k] - r[i]);
   Packing p;
   p.box = box;
   p.periodic = periodic;

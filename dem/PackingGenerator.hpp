@@ -7,7 +7,8 @@
 //   exactly (1 - porosity) * box volume. Positions start uniformly random; overlaps are then
 //   removed by minimising the harmonic overlap energy sum_ij (delta_ij / (R_i + R_j))^2 with FIRE
 //   (Bitzek et al. 2006, Phys. Rev. Lett. 97:170201) on a linked-cell list that is periodic-aware.
-//   Non-periodic axes are walls at the box faces (sphere centres kept at least R inside).
+//   Non-periodic axes are walls at the box faces: the same harmonic repulsion during the relaxation,
+//   and every centre at least R inside at the end.
 //   Dense targets approach the random-close-packing limit (porosity ~0.36 for equal spheres), where
 //   the minimisation slows down (jamming); the result reports the overlap actually reached.
 // - loosePacking: the same algorithm for a dilute insertion state (solid fraction ~0.25) for gravity

@@ -79,12 +79,11 @@ TEST_P(RandomPackingReach, HitsPorosityWithOverlapBelowTolerance) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Porosities, RandomPackingReach,
-                         ::testing::Values(RandomCase{0.62, 0.0, {true, true, true}},
-                                           RandomCase{0.45, 0.2, {true, true, false}},
-                                           RandomCase{0.40, 0.0, {true, true, true}},
-                                           RandomCase{0.37, 0.0, {true, true, true}},
-                                           RandomCase{0.36, 0.5, {true, true, true}}));
+INSTANTIATE_TEST_SUITE_P(
+    Porosities, RandomPackingReach,
+    ::testing::Values(RandomCase{0.62, 0.0, {true, true, true}}, RandomCase{0.45, 0.2, {true, true, false}},
+                      RandomCase{0.40, 0.0, {true, true, true}}, RandomCase{0.40, 0.0, {true, true, false}},
+                      RandomCase{0.37, 0.0, {true, true, true}}, RandomCase{0.36, 0.5, {true, true, true}}));
 
 TEST(RandomPacking, SameSeedSamePackingOtherSeedDiffers) {
   const Box box{{0, 0, 0}, {0.012, 0.012, 0.012}};
