@@ -42,7 +42,11 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
   g.meanRadius = meanRadius;
   const Vec3 size = box.size();
   g.pores.resize(t.pores.size());
-  for (std::size_t i = 0; i < t.pores.size(); ++i) {
+  std::vector<std::array<PoreCap, 3>> poreCaps(t.pores.size());
+  int degenerate = 0, clampedPores = 0, clampedThroats = 0;
+  const long nPores = static_cast<long>(t.pores.size());
+#pragma omp parallel for schedule(static) reduction(+ : degenerate, clampedPores)
+  for (long i = 0; i < nPores; ++i) {
     const Pore& pore = t.pores[i];
     PoreGeometry& pg = g.pores[i];
     int origin = 0;
@@ -54,7 +58,7 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
       x[k] = t.sites[pore.site[k]].position - o;
     double rho2 = 0.0;
     if (!powerCentre(t, pore, pg.centre, rho2)) {
-      ++g.degenerateCentres;
+      ++degenerate;
       Vec3 c;
       int np = 0;
       for (int k = 0; k < 4; ++k)
@@ -68,9 +72,8 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
     const int np = wallPlanes(t, pore.site, o, planes);
     const kernels::ClippedTet ct = kernels::clipTetrahedron(x, planes.data(), np);
     pg.volume = ct.volume;
-    for (int m = 0; m < np; ++m)
-      if (ct.capArea[m] > 0.0)
-        g.caps.push_back({static_cast<int>(i), planes[m].id, ct.capArea[m]});
+    for (int m = 0; m < 3; ++m)
+      poreCaps[i][m] = {static_cast<int>(i), m < np ? planes[m].id : -1, m < np ? ct.capArea[m] : 0.0};
     double solid = 0.0;
     for (int k = 0; k < 4; ++k) {
       const Site& s = t.sites[pore.site[k]];
@@ -97,13 +100,19 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
     pg.voidVolume = pg.volume - solid;
     if (pg.voidVolume < 0.0) {
       pg.voidVolume = 0.0;
-      ++g.clampedPores;
+      ++clampedPores;
     }
   }
+  for (const auto& caps : poreCaps)
+    for (const PoreCap& c : caps)
+      if (c.face >= 0 && c.area > 0.0)
+        g.caps.push_back(c);
 
   const double minLength = minThroatLengthFactor * meanRadius;
   g.throats.resize(t.throats.size());
-  for (std::size_t i = 0; i < t.throats.size(); ++i) {
+  const long nThroats = static_cast<long>(t.throats.size());
+#pragma omp parallel for schedule(static) reduction(+ : clampedThroats)
+  for (long i = 0; i < nThroats; ++i) {
     const Throat& th = t.throats[i];
     ThroatGeometry& tg = g.throats[i];
     const Pore& p0 = t.pores[th.pore[0]];
@@ -177,7 +186,7 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
     }
     if (tg.fluidArea <= 0.0) {
       tg.fluidArea = 0.0;
-      ++g.clampedThroats;
+      ++clampedThroats;
     }
     tg.wettedPerimeter = perimSum;
     for (int k = 0; k < 3; ++k) {
@@ -210,6 +219,9 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
     }
     tg.hydraulicRadius = sSolid > 0.0 ? vVoid / sSolid : 0.0;
   }
+  g.degenerateCentres = degenerate;
+  g.clampedPores = clampedPores;
+  g.clampedThroats = clampedThroats;
   return g;
 }
 

@@ -1,0 +1,100 @@
+// Pore-network benchmarks (design.md contract):
+//   BM_PnmRebuild/<N>          walled box (inlet/outlet along z, walls on x and y): tessellation +
+//                              geometry + conductances + analysis + factorisation + solve + forces
+//   BM_PnmResolve/<N>          new pressures (triangular solves, fluxes) on the unchanged network
+//   BM_PnmRebuildPeriodic/<N>, BM_PnmResolvePeriodic/<N>: the same on a fully periodic cell
+//                              (pressure jump along z).
+// Packings: dem::randomPacking, porosity 0.40, radii +-20 %, generated once per N in a periodic
+// cube (the walled variant uses the same spheres in a walled box; spheres may cross the walls).
+// Counters: pores, throats, factor nonzeros and the per-component seconds of one rebuild.
+// Peer (issue 3): YADE 2023.02a FlowEngine, 8000 spheres, one thread: first step 1.2 s walled,
+// 4.4 s periodic, re-solve ~10 ms. Sample run:
+//   build-pnm/bench/porebench_bench --benchmark_filter='BM_Pnm' --benchmark_min_time=1
+#include "dem/PackingGenerator.hpp"
+#include "dempnm/FlowNetwork.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace {
+
+const dem::PermeabilityProblem& benchProblem(int n, bool periodic) {
+  static std::map<std::pair<int, bool>, dem::PermeabilityProblem> cache;
+  auto it = cache.find({n, periodic});
+  if (it != cache.end())
+    return it->second;
+  const double r = 0.5e-3, eps = 0.40, spread = 0.2;
+  // <r^3> = r^3 (1 + spread^2) for radii uniform in r [1 - spread, 1 + spread].
+  const double l =
+      std::cbrt(n * 4.0 / 3.0 * std::numbers::pi * r * r * r * (1.0 + spread * spread) / (1.0 - eps));
+  dem::PermeabilityProblem p;
+  p.packing = dem::randomPacking(dem::Box{{0, 0, 0}, {l, l, l}}, {true, true, true}, eps, r, spread, 42,
+                                 dem::RandomPackingOptions{0.02, 0.0, 400000});
+  if (!periodic)
+    p.packing.periodic = {false, false, false};
+  p.viscosity = 1e-3;
+  p.axis = 2;
+  return cache.emplace(std::make_pair(n, periodic), std::move(p)).first->second;
+}
+
+void reportNetwork(benchmark::State& state, const dempnm::FlowNetwork& net) {
+  state.counters["particles"] =
+      static_cast<double>(net.tessellation().sites.size() - net.tessellation().ghostSites);
+  state.counters["pores"] = static_cast<double>(net.tessellation().pores.size());
+  state.counters["throats"] = static_cast<double>(net.tessellation().throats.size());
+  state.counters["factor_nnz"] = static_cast<double>(net.factorNonzeros());
+}
+
+void rebuild(benchmark::State& state, bool periodic) {
+  const auto& p = benchProblem(static_cast<int>(state.range(0)), periodic);
+  std::map<std::string, double> seconds;
+  double k = 0.0;
+  for (auto _ : state) {
+    dempnm::FlowNetwork net(p, dempnm::PnmOptions{});
+    net.solve(1.0);
+    net.computeForces();
+    k = net.permeability();
+    benchmark::DoNotOptimize(k);
+    for (const auto& [name, s] : net.componentSeconds())
+      seconds[name] += s;
+    reportNetwork(state, net);
+  }
+  for (const auto& [name, s] : seconds)
+    state.counters[name + "_s"] = s / static_cast<double>(state.iterations());
+  state.counters["k_over_d2"] = k / (1e-3 * 1e-3);
+}
+
+void resolve(benchmark::State& state, bool periodic) {
+  const auto& p = benchProblem(static_cast<int>(state.range(0)), periodic);
+  dempnm::FlowNetwork net(p, dempnm::PnmOptions{});
+  double dp = 1.0;
+  for (auto _ : state) {
+    dp += 1.0;
+    net.solve(dp);
+    benchmark::DoNotOptimize(net.flowRate());
+  }
+  reportNetwork(state, net);
+}
+
+void BM_PnmRebuild(benchmark::State& state) {
+  rebuild(state, false);
+}
+void BM_PnmResolve(benchmark::State& state) {
+  resolve(state, false);
+}
+void BM_PnmRebuildPeriodic(benchmark::State& state) {
+  rebuild(state, true);
+}
+void BM_PnmResolvePeriodic(benchmark::State& state) {
+  resolve(state, true);
+}
+
+BENCHMARK(BM_PnmRebuild)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PnmResolve)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PnmRebuildPeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PnmResolvePeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
+
+} // namespace
