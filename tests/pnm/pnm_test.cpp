@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 
 namespace {
@@ -95,6 +96,41 @@ TEST(PnmConservation, ParticleForcesOpposeTheFlowAndSumToPressureDropTimesArea) 
   // Fully periodic: no walls, so the particles carry all of dP A along +z (flow direction).
   EXPECT_NEAR(sum.z, 10.0 * net.crossSection(), 1e-8 * 10.0 * net.crossSection());
   EXPECT_NEAR(sum.x, 0.0, 1e-8 * 10.0 * net.crossSection());
+}
+
+TEST(PnmConservation, MovingBedVolumeRateEntersThePoreBalance) {
+  // Paper Eq. 4 with the -dV/dt term: sum_j q_ij = -dV_i/dt for every free pore.
+  const auto p = pnmtest::randomBed(0.44, 250, {true, true, false}, 41);
+  dempnm::FlowNetwork net(p, PnmOptions{});
+  net.solve(1.0);
+  const double q0 = net.flowRate();
+  std::vector<double> rate(net.tessellation().pores.size());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double& r : rate)
+    r = 1e-3 * q0 * u(rng);
+  net.solve(1.0, rate);
+  EXPECT_LT(net.massResidualRelative(), 1e-10);
+  std::vector<double> balance(rate.size(), 0.0);
+  for (std::size_t t = 0; t < net.tessellation().throats.size(); ++t) {
+    const auto& th = net.tessellation().throats[t];
+    if (th.pore[0] == th.pore[1])
+      continue;
+    balance[th.pore[0]] += net.throatFlux()[t];
+    balance[th.pore[1]] -= net.throatFlux()[t];
+  }
+  // Interior pores (no wall site): the balance holds with the volume rate.
+  int checked = 0;
+  for (std::size_t i = 0; i < rate.size(); ++i) {
+    bool interior = true;
+    for (int s : net.tessellation().pores[i].site)
+      interior = interior && net.tessellation().sites[s].face < 0;
+    if (!interior)
+      continue;
+    EXPECT_NEAR(balance[i] + rate[i], 0.0, 1e-10 * std::abs(q0)) << "pore " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
 }
 
 // --- invariance -------------------------------------------------------------------------------
