@@ -25,9 +25,11 @@ namespace harness {
 struct FluidModelEntry {
   std::string name; // as written in the scene: "pnm", "lbm"
   std::string description;
-  // Reads the model table (nullptr if the scene has none) into `settings` (model, viscosity and
-  // density are already filled from [fluid]). Must declare or read every key it accepts.
-  std::function<void(const TomlTable* modelTable, dem::FluidSettings& settings)> read;
+  // Reads the model table ([<name>]) into `settings` (model, viscosity and density are already
+  // filled from [fluid]). Must declare or read every key it accepts; the reader rejects the rest.
+  // Called for the selected model (its table is then required) and for every other registered
+  // model whose table is present, so a scene with both [pnm] and [lbm] is checked whole.
+  std::function<void(const TomlTable& modelTable, dem::FluidSettings& settings)> read;
   // Builds the model for the particles of `simulation` (called after settling, before the run).
   std::function<std::unique_ptr<dem::FluidModel>(const dem::Scene& scene, const dem::Simulation& simulation)>
       build;

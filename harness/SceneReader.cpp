@@ -432,14 +432,19 @@ private:
         settings.viscosity = table->number("viscosity", NumberRange::positive());
         settings.density = table->number("density", NumberRange::positive());
       }
-      entry.read(modelTable ? &*modelTable : nullptr, settings);
-      if (modelTable)
-        modelTable->finish();
+
+      if (!modelTable)
+        root.fail("", "fluid model \"" + model + "\" needs its table [" + model + "]; see cases/README.md");
+      entry.read(*modelTable, settings);
+      modelTable->finish();
       if (entry.name == model)
         scene_.fluid = settings;
     }
-    if (table)
+    if (table) {
+      for (const char* key : {"viscosity", "density"})
+        table->optNumber(key, NumberRange::positive());
       table->finish();
+    }
   }
 
   void readRun(const TomlTable& root) {

@@ -5,10 +5,10 @@
 //     The RK4 integral of the same law (reference::hertz::simulateCollision) is shown beside it.
 //  2. Sphere dropped on a plane wall (cases/restitution_drop.toml through the scene reader):
 //     rebound over impact speed against the set e, 2 %; gravity acts during the contact, a bias
-//     of about 2 g t_c / v (0.6 % here), stated in the report.
+//     of order g t_c / v (about 1 % here), stated in the report.
 //  3. Elastic Hertz contact duration for several impact speeds against
 //     t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5) (Johnson 1985 §11.4; reference/hertz), 2 % (the issue's
-//     target; the time step is t_c/500, so step quantisation is 0.2 %).
+//     target; dt = t_c/100, touching and separating instants interpolated in the gap).
 //  4. Gravity settling of a bed (cases/settling_bed_quick.toml; full mode: the 3 500-sphere
 //     benchmark bed cases/settling_bed.toml): kinetic energy against time (plot), rest criterion
 //     KE_end / KE_peak <= 1e-4 (speeds below 1 % of the peak), and the porosity of the bed's
@@ -68,24 +68,46 @@ dem::Scene twoSphereScene(double restitution, double speed, double timeStep) {
   return s;
 }
 
+// Pair collisions: the overlap guard at 10 % of the radius (the largest overlap here is 4 % at
+// 0.5 m/s, delta_max = (5 m* v^2 / 4k)^(2/5); Hertz theory assumes delta << R).
+dem::SimulationOptions pairOptions() {
+  dem::SimulationOptions o;
+  o.maxOverlapFraction = 0.1;
+  return o;
+}
+
 struct Collision {
   double restitution = 0.0;
-  double duration = 0.0; // s, steps in contact x dt
+  double duration = 0.0; // s, from the interpolated touching to the interpolated separating instant
   std::size_t steps = 0;
 };
 
-// Steps until the pair has touched and separated again.
+// Steps until the pair has touched and separated again. The instants of touching and separating
+// are interpolated linearly in the surface gap between the steps around them, so the duration is
+// resolved below one time step.
 Collision collide(dem::Simulation& sim, double approachSpeed) {
+  auto gap = [&sim] {
+    const auto x = sim.positions();
+    const auto r = sim.radii();
+    return dem::norm(x[1] - x[0]) - r[0] - r[1];
+  };
   std::size_t inContact = 0;
+  double previousGap = gap(), touch = 0.0;
   const std::size_t limit = 2'000'000;
   for (std::size_t k = 0; k < limit; ++k) {
+    const double t0 = sim.time();
     sim.step();
+    const double g = gap();
+    if (previousGap > 0.0 && g <= 0.0)
+      touch = t0 + previousGap / (previousGap - g) * (sim.time() - t0);
     if (sim.contactCount() > 0) {
       ++inContact;
     } else if (inContact > 0) {
+      const double separate = t0 + previousGap / (previousGap - g) * (sim.time() - t0);
       const auto v = sim.velocities();
-      return {(v[1].x - v[0].x) / approachSpeed, static_cast<double>(inContact) * sim.timeStep(), k};
+      return {(v[1].x - v[0].x) / approachSpeed, separate - touch, inContact};
     }
+    previousGap = g;
   }
   throw std::runtime_error("the two spheres did not separate within 2e6 steps");
 }
@@ -151,7 +173,7 @@ private:
         "|---|---|---|---|---|\n";
     for (double e : targets) {
       const Stopwatch clock;
-      dem::Simulation sim(twoSphereScene(e, speed, tc / 200.0));
+      dem::Simulation sim(twoSphereScene(e, speed, tc / 200.0), pairOptions());
       const Collision col = collide(sim, speed);
       const double rk4 = reference::hertz::simulateCollision(p.mStar, p.rStar, p.eStar,
                                                              reference::hertz::betaFromRestitution(e), speed)
@@ -163,8 +185,7 @@ private:
       c.metrics["e_rk4_same_law"] = rk4;
       fillCost(c, sim, clock);
       table += fmt::format("| {:g} | {:.4f} | {:.4f} | {:.2f} % | {} |\n", e, col.restitution, rk4,
-                           100.0 * c.metrics["rel_error"],
-                           static_cast<std::size_t>(col.duration / sim.timeStep() + 0.5));
+                           100.0 * c.metrics["rel_error"], col.steps);
       measured.push_back(col.restitution);
       modelRk4.push_back(rk4);
       r.cases.push_back(c);
@@ -214,23 +235,23 @@ private:
     c.params = {{"e_set", e}, {"impact_speed_m_s", vIn}, {"time_step_s", sim.timeStep()}};
     fillCost(c, sim, clock);
     r.cases.push_back(c);
-    r.markdown +=
-        fmt::format("### Sphere on a plane wall\n\n`cases/restitution_drop.toml` read by the scene "
-                    "reader: impact at {:.4f} m/s, rebound {:.4f} m/s, e = {:.4f} (set {:g}). Gravity acts "
-                    "during the contact, which biases the ratio by about 2 g t_c / v.\n\n",
-                    vIn, vOut, vOut / vIn, e);
+    r.markdown += fmt::format(
+        "### Sphere on a plane wall\n\n`cases/restitution_drop.toml` read by the scene "
+        "reader: impact at {:.4f} m/s, rebound {:.4f} m/s, e = {:.4f} (set {:g}). Gravity acts "
+        "during the contact, which lowers the ratio by a bias of order g t_c / v (about 1 %).\n\n",
+        vIn, vOut, vOut / vIn, e);
     (void)ctx;
   }
 
   void contactDuration(const SuiteContext& ctx, SuiteResult& r) {
     const std::vector<double> speeds =
-        ctx.quick ? std::vector<double>{0.1, 1.0} : std::vector<double>{0.05, 0.1, 0.2, 0.5, 1.0, 2.0};
+        ctx.quick ? std::vector<double>{0.1, 0.5} : std::vector<double>{0.02, 0.05, 0.1, 0.2, 0.5};
     const Pair p;
     std::vector<double> measured, expected;
     for (double v : speeds) {
       const Stopwatch clock;
       const double tc = reference::hertz::contactDuration(p.mStar, p.rStar, p.eStar, v);
-      dem::Simulation sim(twoSphereScene(1.0, v, tc / 500.0));
+      dem::Simulation sim(twoSphereScene(1.0, v, tc / 100.0), pairOptions());
       const Collision col = collide(sim, v);
       CaseResult c =
           relativeCase(fmt::format("Hertz contact duration v={:g} m/s", v), col.duration, tc,
@@ -252,7 +273,7 @@ private:
     plot.yLabel = "contact duration (s)";
     plot.logX = plot.logY = true;
     plot.series = {{"Hertz (Johnson 1985)", speeds, expected, {}, "line"},
-                   {"porebench DEM (dt = t_c/500)", speeds, measured, {}, "scatter"}};
+                   {"porebench DEM (dt = t_c/100)", speeds, measured, {}, "scatter"}};
     plot.caption =
         "Contact duration against impact speed; the Hertz law falls as v^(-1/5). Pass: within 2 %.";
     r.plots.push_back(makePlot(plot, ctx.outDir));

@@ -263,3 +263,33 @@ TEST(SceneReader, LatticeSource) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(SceneReader, FluidModelNeedsItsTable) {
+  const auto text = kGood + "\n[fluid]\nmodel = \"lbm\"\nviscosity = 1.8e-5\ndensity = 1.2\n";
+  expectError(text, {1, "", "", {"fluid model \"lbm\" needs its table [lbm]"}});
+}
+
+TEST(SceneReader, FluidModelTableKeysAreChecked) {
+  const auto text = kGood + "\n[fluid]\nmodel = \"lbm\"\nviscosity = 1.8e-5\ndensity = 1.2\n"
+                            "[lbm]\nexpected_speed = 0.01\ntau = 7.0\n";
+  expectError(text, {lineOf(text, "tau = 7.0"), "lbm", "tau", {"0.5 < tau <= 5"}});
+  const auto other = kGood + "\n[pnm]\nfluid_time_step = 1e-4\nconductnce = \"x\"\n";
+  expectError(other, {lineOf(other, "conductnce"), "pnm", "conductnce", {"did you mean conductance?"}});
+}
+
+TEST(SceneReader, FluidOverrideSelectsTheModel) {
+  const auto text = kGood + "\n[fluid]\nviscosity = 1.8e-5\ndensity = 1.2\n[lbm]\nexpected_speed = 0.01\n"
+                            "resolution = 8\n";
+  EXPECT_FALSE(harness::parseScene(text, "scene.toml", ".").fluid);
+  harness::SceneReadOptions options;
+  options.fluidOverride = "lbm";
+  const dem::Scene scene = harness::parseScene(text, "scene.toml", ".", options);
+  ASSERT_TRUE(scene.fluid);
+  EXPECT_EQ(scene.fluid->model, "lbm");
+  EXPECT_DOUBLE_EQ(scene.fluid->parameters.at("resolution"), 8.0);
+  EXPECT_DOUBLE_EQ(scene.fluid->viscosity, 1.8e-5);
+}
+
+} // namespace
