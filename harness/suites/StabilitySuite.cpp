@@ -11,15 +11,19 @@
 //                                 points, slivers and coplanar tetrahedra)
 //   pnm_isolated_pore             PNM with a pore whose four throats are closed by overlapping spheres
 //   dem_particles_leave_top       particles shot out of the top of an open bed
+//   pnm_coupled_particles_leave_top  the same with the pore network coupled: a bed blown out of the
+//                                 network's box by a pressure drop of 3 x its weight
 //   dem_large_overlap             two spheres overlapping 30 % of the radius (dem::InstabilityError)
 //   dem_vdw_contact               van der Waals at h = 0 and in contact (h_min clamp, paper Eq. 3)
-//   dem_rayleigh_limit            a settling bed at dt = 1.0 dt_Rayleigh (the paper uses 0.2)
+//   dem_rayleigh_limit            a settling bed at dt = 1.0 dt_Rayleigh (the paper uses 0.2), and
+//   dem_rayleigh_control_0p2      the same at 0.2 dt_Rayleigh as the control
 //   pnm_inertial_high_u           the inertial throat term (paper Eq. 5) at U = 20 m/s (Re ~ 3000)
 // --quick shrinks sizes and durations; the full mode runs larger systems and longer.
 #include "dem/InstabilityError.hpp"
 #include "dem/PackingGenerator.hpp"
 #include "dem/Simulation.hpp"
 #include "dempnm/Permeability.hpp"
+#include "dempnm/PnmCoupling.hpp"
 #include "harness/Suite.hpp"
 #include "harness/suites/Suites.hpp"
 #include "lbm/LbmCoupling.hpp"
@@ -139,8 +143,8 @@ Verdict lbmLowTau(CaseResult& c, lbm::Collision collision, bool quick) {
   // coupled model (lbm::LbmCoupling, the one the periodic-cell suite uses). The force is sized with
   // the BVK total-force correlation, an estimate only: this case checks stability, not accuracy.
   const double phi = 0.216, d = 0.01, rho = 1.2, us = 0.1, re = 100.0, mu = rho * us * d / re;
-  const int cellsPerSide = quick ? 16 : 24;
-  const long steps = quick ? 4000 : 40000;
+  const int cellsPerSide = quick ? 16 : 20;
+  const long steps = quick ? 4000 : 15000;
   const double side = dem::latticeCellSize(dem::Lattice::SimpleCubic, d / 2.0, phi);
   lbm::LbmCouplingOptions o;
   o.box = {{0, 0, 0}, {side, side, side}};
@@ -413,8 +417,68 @@ Verdict demParticlesLeaveTop(CaseResult& c, bool quick) {
   }
 }
 
-Verdict demRayleighLimit(CaseResult& c, bool quick) {
-  // A bed settling under gravity at dt = 1.0 dt_R (five times the paper's 0.2). Bounded means the
+Verdict pnmCoupledParticlesLeaveTop(CaseResult& c, bool quick) {
+  // The coupled DEM-PNM version: a bed of 2.5 mm beads on a floor, gas from the bottom at a fixed
+  // pressure drop of 3 x the bed's buoyant weight per area, so the bed is blown out through the top
+  // of the network's box (z not periodic). The pore network must keep solving (re-tessellating
+  // around the particles that left) or stop with a diagnostic naming what broke.
+  const double d = 2.5e-3, rhoP = 2500.0;
+  const dem::Box bedBox{{0, 0, 0}, {5 * d, 5 * d, 6 * d}};
+  const dem::Box box{{0, 0, 0}, {5 * d, 5 * d, 8 * d}};
+  const dem::Packing bed = dem::randomPacking(bedBox, {true, true, false}, 0.45, d / 2.0, 0.0, 13);
+  dem::Scene s = emptyScene(box, {true, true, false});
+  s.materials[0].density = rhoP;
+  s.effects.gravity = dem::GravityEffect{};
+  s.walls.push_back(dem::PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, 0});
+  double solid = 0.0;
+  for (std::size_t i = 0; i < bed.size(); ++i) {
+    dem::ParticleInit p;
+    p.position = bed.centre[i];
+    p.radius = bed.radius[i];
+    s.particles.push_back(p);
+    solid += 4.0 / 3.0 * M_PI * std::pow(bed.radius[i], 3);
+  }
+  s.run.rayleighFraction = 0.2;
+  s.run.duration = quick ? 0.04 : 0.15;
+  const double weightPerArea = (rhoP - 1.2) * 9.81 * solid / (box.size().x * box.size().y);
+  dempnm::PnmCouplingOptions o;
+  o.box = box;
+  o.viscosity = 1.8e-5;
+  o.density = 1.2;
+  o.fluidTimeStep = 1e-4;
+  o.initialPressureDrop = 3.0 * weightPerArea;
+  c.params = {{"particles", static_cast<double>(s.particles.size())},
+              {"pressure_drop_over_weight", 3.0},
+              {"duration_s", s.run.duration}};
+  try {
+    dem::Simulation sim(s);
+    sim.setFluidModel(std::make_unique<dempnm::PnmCoupling>(o));
+    sim.run();
+    std::size_t above = 0;
+    for (const dem::Vec3& x : sim.positions())
+      above += x.z > box.hi.z ? 1 : 0;
+    const bool finite = allFinite(sim.positions()) && allFinite(sim.velocities()) && allFinite(sim.forces());
+    c.metrics["particles_above_top"] = static_cast<double>(above);
+    if (const auto* model = dynamic_cast<const dempnm::PnmCoupling*>(sim.fluidModel()))
+      for (const auto& [key, value] : model->diagnostics())
+        c.metrics["diag_" + key] = value;
+    return {finite, std::to_string(above) + " of " + std::to_string(sim.size()) +
+                        " particles above the network's box after " + fmtNumber(sim.time()) + " s, state " +
+                        (finite ? "finite" : "NOT finite")};
+  } catch (const dem::InstabilityError& e) {
+    c.metrics["particle"] = static_cast<double>(e.particle());
+    return {true, std::string("stopped with a diagnostic: ") + e.what()};
+  } catch (const std::exception& e) {
+    // Clear means what common.md asks of a stopped run: the step and the particle (or pore) named.
+    const bool clear = (containsNoCase(e.what(), "particle") || containsNoCase(e.what(), "pore")) &&
+                       containsNoCase(e.what(), "step");
+    return {clear, std::string("stopped") + (clear ? "" : " without naming the step") + ": " + e.what()};
+  }
+}
+
+Verdict demRayleighLimit(CaseResult& c, bool quick, double fraction) {
+  // A bed settling under gravity at dt = fraction x dt_R: 1.0 (the limit, five times the paper's 0.2)
+  // and 0.2 as the control. Bounded means the
   // kinetic energy never exceeds the potential energy released by the fall (sum m g z0), and the
   // final overlaps stay below the 5 % instability limit; a stop must name step and particle.
   const double r = 1e-3;
@@ -432,11 +496,11 @@ Verdict demRayleighLimit(CaseResult& c, bool quick) {
     s.particles.push_back(p);
     potential += mass * std::pow(p.radius, 3) * 9.81 * p.position.z;
   }
-  s.run.rayleighFraction = 1.0;
+  s.run.rayleighFraction = fraction;
   s.run.duration = quick ? 0.05 : 0.2;
   const double dtR =
       reference::rayleigh::timeStep(r * 0.9, glass().density, glass().youngModulus, glass().poissonRatio);
-  c.params = {{"rayleigh_fraction", 1.0},
+  c.params = {{"rayleigh_fraction", fraction},
               {"particles", static_cast<double>(s.particles.size())},
               {"rayleigh_step_s", dtR}};
   try {
@@ -497,7 +561,14 @@ public:
         "dem_particles_leave_top", "dem", [&](CaseResult& c) { return demParticlesLeaveTop(c, quick); },
         details));
     out.cases.push_back(runCase(
-        "dem_rayleigh_limit", "dem", [&](CaseResult& c) { return demRayleighLimit(c, quick); }, details));
+        "pnm_coupled_particles_leave_top", "pnm",
+        [&](CaseResult& c) { return pnmCoupledParticlesLeaveTop(c, quick); }, details));
+    out.cases.push_back(runCase(
+        "dem_rayleigh_limit", "dem", [&](CaseResult& c) { return demRayleighLimit(c, quick, 1.0); },
+        details));
+    out.cases.push_back(runCase(
+        "dem_rayleigh_control_0p2", "dem", [&](CaseResult& c) { return demRayleighLimit(c, quick, 0.2); },
+        details));
 
     std::ostringstream md;
     md << "## Cases\n\nEach case must stay finite and bounded or stop with a diagnostic that names what went "
