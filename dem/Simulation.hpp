@@ -43,10 +43,11 @@ struct SimulationOptions {
   // Overlap (delta_n / min(R_i, R_j)) beyond which the run is declared unstable.
   double maxOverlapFraction = 0.05;
   // OpenMP threads for the force loop; 0 = the OpenMP default (OMP_NUM_THREADS). Capped at one
-  // thread per 1000 particles (smaller systems run on one thread).
+  // thread per 1000 particles (smaller systems run on one thread). On a machine shared with other
+  // jobs run with OMP_WAIT_POLICY=passive: libgomp's spinning barriers (several per step) then cost a
+  // scheduler time slice each (measured 2 threads, 3500 spheres, 2000 steps, load ~17 on 2 cores:
+  // 101 s with the default policy, 0.8 s passive, 1.1 s one thread).
   int threads = 0;
-  // Reorder particles along a Morton curve every this many neighbour-list rebuilds (0 = never).
-  int sortEveryRebuilds = 20;
 };
 
 class Simulation {
