@@ -52,6 +52,7 @@ TEST_P(HeadOnRestitution, PairMatchesSetCoefficient) {
   ASSERT_GT(runThroughContact(sim), 10u);
   const auto v = sim.velocities();
   const double measured = (v[1].x - v[0].x) / 0.5;
+  ::testing::Test::RecordProperty("measured_e", std::to_string(measured));
   EXPECT_NEAR(measured, e, 0.02 * e);
   EXPECT_NEAR(v[0].x + v[1].x, 0.0, 1e-12); // momentum
 }
@@ -63,6 +64,7 @@ TEST_P(HeadOnRestitution, SphereOnWallMatchesSetCoefficient) {
   s.particles.push_back(sphere({0, 0, 1.05 * kR}, kR, {0, 0, -0.3}));
   dem::Simulation sim(s);
   ASSERT_GT(runThroughContact(sim), 10u);
+  ::testing::Test::RecordProperty("measured_e", std::to_string(sim.velocities()[0].z / 0.3));
   EXPECT_NEAR(sim.velocities()[0].z / 0.3, e, 0.02 * e);
 }
 
@@ -84,6 +86,7 @@ TEST(HertzContact, DurationMatchesAnalytic) {
     dem::Simulation sim(s);
     const double measured = static_cast<double>(runThroughContact(sim)) * sim.timeStep();
     EXPECT_NEAR(measured, tc, 0.02 * tc) << "impact speed " << speed;
+    ::testing::Test::RecordProperty("tc_ratio_v" + std::to_string(speed), std::to_string(measured / tc));
     // Elastic: the rebound speed equals the impact speed (no damping for e = 1).
     EXPECT_NEAR(sim.velocities()[1].x - sim.velocities()[0].x, speed, 1e-3 * speed);
   }
