@@ -1,6 +1,7 @@
 // LBM benchmarks (design.md): BM_StreamCopy (memory bandwidth, counter GBps) and BM_Lbm/<n>/<threads>
-// (D3Q19 TRT double, fully periodic n^3, one stream-collide step per iteration; counters MLUPS and
-// roofline_fraction). Each runs on 1 and 2 OpenMP threads (second argument).
+// (D3Q19 TRT double, fully periodic n^3, one full solver step per iteration with the production
+// kernel SplitPrefetch; counters MLUPS and roofline_fraction). Each runs on 1 and 2 OpenMP threads (second
+// argument).
 //
 // Bytes per lattice update, stated honestly: 2 x 19 x 8 = 304 B in double (each population read
 // once and written once; no write-allocate, the kernel writes with non-temporal stores), 152 B in
@@ -11,7 +12,13 @@
 // threads, so the ratio holds on a shared machine.
 //
 // BM_LbmKernel/<variant>/<n>/<threads> compares the kernel variants of lbm/StreamCollide.hpp
-// (0 Direct, 1 Split, 2 Fused) for the notes.
+// (0 Direct, 1 Split, 2 Fused, 3 SplitPrefetch) for the notes.
+//
+// The machine is shared: besides the wall-clock counters (the contract) every benchmark reports
+// *_cpu counters computed from the process CPU time divided by the thread count, the rate the
+// threads reached while they were running. Under heavy load the wall figures mostly measure the
+// scheduler; the cpu figures (copy and lattice alike) stay comparable. Record `uptime` with any
+// figure.
 #include "lbm/Solver.hpp"
 #include "lbm/StreamCollide.hpp"
 
@@ -19,13 +26,25 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <immintrin.h>
 
 namespace {
 
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+struct Rate {
+  double wall = 0.0, cpu = 0.0;
+};
+
 // Best-of-`reps` copy bandwidth in GB/s (16 B per element) with non-temporal (or plain) stores.
-double copyBandwidth(std::size_t n, int reps, bool nonTemporal) {
+Rate copyBandwidth(std::size_t n, int reps, bool nonTemporal) {
   static std::unique_ptr<double[], lbm::AlignedFree> a, b;
   static std::size_t size = 0;
   if (size < n) {
@@ -38,8 +57,10 @@ double copyBandwidth(std::size_t n, int reps, bool nonTemporal) {
       b[i] = 0.0;
     }
   }
-  double best = 0.0;
+  Rate best;
+  const int threads = omp_get_max_threads();
   for (int r = 0; r < reps; ++r) {
+    const double c0 = processCpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     double* __restrict dst = b.get();
     const double* __restrict src = a.get();
@@ -57,7 +78,9 @@ double copyBandwidth(std::size_t n, int reps, bool nonTemporal) {
         dst[i] = src[i];
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    best = std::max(best, 16.0 * double(n) / s / 1e9);
+    const double c = (processCpuSeconds() - c0) / threads;
+    best.wall = std::max(best.wall, 16.0 * double(n) / s / 1e9);
+    best.cpu = std::max(best.cpu, 16.0 * double(n) / c / 1e9);
     benchmark::DoNotOptimize(dst[n / 2]);
   }
   return best;
@@ -68,17 +91,23 @@ constexpr std::size_t copyElemsInFixture = std::size_t(1) << 25; // 2 x 256 MiB 
 
 void BM_StreamCopy(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  double gbps = 0.0;
-  for (auto _ : state)
-    gbps = std::max(gbps, copyBandwidth(copyElems, 1, true));
-  state.counters["GBps"] = gbps;
-  state.counters["GBps_plain"] = copyBandwidth(copyElems, 3, false);
+  Rate best;
+  for (auto _ : state) {
+    const Rate r = copyBandwidth(copyElems, 1, true);
+    best.wall = std::max(best.wall, r.wall);
+    best.cpu = std::max(best.cpu, r.cpu);
+  }
+  state.counters["GBps"] = best.wall;
+  state.counters["GBps_cpu"] = best.cpu;
+  state.counters["GBps_plain"] = copyBandwidth(copyElems, 3, false).wall;
   state.counters["threads"] = double(state.range(0));
 }
 BENCHMARK(BM_StreamCopy)->Arg(1)->Arg(2)->Iterations(10)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void runLattice(benchmark::State& state, lbm::KernelVariant variant, int n, int threads) {
   omp_set_num_threads(threads);
+  if (const char* e = std::getenv("POREBENCH_LBM_CHUNK_BYTES")) // tuning experiments only
+    lbm::chunkBufferBytes() = std::strtoul(e, nullptr, 10);
   lbm::SolverConfig c;
   c.nx = c.ny = c.nz = n;
   c.tau = 0.8;
@@ -89,18 +118,23 @@ void runLattice(benchmark::State& state, lbm::KernelVariant variant, int n, int 
                           {0.01 * std::sin(0.1 * y), 0.01 * std::cos(0.1 * z), 0.01 * std::sin(0.1 * x)}};
   });
   solver->step(); // warm-up: first touch of the thread buffers
-  const double copy = copyBandwidth(copyElemsInFixture, 3, true);
+  const Rate copy = copyBandwidth(copyElemsInFixture, 3, true);
   double seconds = 0.0;
+  const double c0 = processCpuSeconds();
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     solver->step();
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  const double mlups = double(n) * n * n * double(state.iterations()) / seconds / 1e6;
+  const double cpu = (processCpuSeconds() - c0) / threads;
+  const double updates = double(n) * n * n * double(state.iterations());
+  const double mlups = updates / seconds / 1e6, mlupsCpu = updates / cpu / 1e6;
   constexpr double bytesPerUpdate = 2.0 * 19.0 * 8.0;
   state.counters["MLUPS"] = mlups;
-  state.counters["GBps_copy"] = copy;
-  state.counters["roofline_fraction"] = mlups * bytesPerUpdate / (copy * 1e3);
+  state.counters["GBps_copy"] = copy.wall;
+  state.counters["roofline_fraction"] = mlups * bytesPerUpdate / (copy.wall * 1e3);
+  state.counters["MLUPS_cpu"] = mlupsCpu;
+  state.counters["roofline_fraction_cpu"] = mlupsCpu * bytesPerUpdate / (copy.cpu * 1e3);
   state.counters["threads"] = double(threads);
 }
 
@@ -122,7 +156,7 @@ void BM_LbmKernel(benchmark::State& state) {
              static_cast<int>(state.range(2)));
 }
 BENCHMARK(BM_LbmKernel)
-    ->ArgsProduct({{0, 1, 2}, {128}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3}, {128}, {1, 2}})
     ->MinTime(2.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -55,7 +55,7 @@ struct SolverConfig {
   BoundaryLaw boundaryLaw = BoundaryLaw::Bouzidi;
   double tau = 1.0;
   double magic = 3.0 / 16.0;
-  KernelVariant kernel = KernelVariant::Split;
+  KernelVariant kernel = KernelVariant::SplitPrefetch; // fastest measured (notes)
 };
 
 enum class OpenKind { Pressure, Velocity };

@@ -303,9 +303,11 @@ private:
 
 // Rows per chunk: enough to make each population's stream a few KiB long, few enough that the
 // 19-population buffer stays in L2.
-// Bytes of the per-thread chunk buffer (a tuning knob for bench/lbm_bench.cpp).
+// Bytes of the per-thread chunk buffer (a tuning knob for bench/lbm_bench.cpp). 32 KiB keeps the
+// 19-population buffer in L1 (one 128-cell row is 19.5 KiB); 96 KiB (L2) measured 25-35 % slower
+// (notes).
 inline std::size_t& chunkBufferBytes() {
-  static std::size_t bytes = 96 * 1024;
+  static std::size_t bytes = 32 * 1024;
   return bytes;
 }
 

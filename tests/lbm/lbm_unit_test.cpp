@@ -46,7 +46,7 @@ template <class Real_T> void randomFill(PdfField<Real_T>& f, unsigned seed) {
 
 template <class Real_T> void variantsAgree() {
   const GridShape g = GridShape::make(13, 7, 5, sizeof(Real_T)); // odd sizes: wrap and padding
-  PdfField<Real_T> src(g), a(g), b(g), c(g);
+  PdfField<Real_T> src(g), a(g), b(g), c(g), d(g);
   randomFill(src, 1);
   SweepBuffers<Real_T> buf;
   const auto coll = TrtCollision<Real_T>::fromTau(0.7, 3.0 / 16.0);
@@ -54,6 +54,7 @@ template <class Real_T> void variantsAgree() {
   sweep(KernelVariant::Direct, src, a, coll, force, buf);
   sweep(KernelVariant::Split, src, b, coll, force, buf);
   sweep(KernelVariant::Fused, src, c, coll, force, buf);
+  sweep(KernelVariant::SplitPrefetch, src, d, coll, force, buf);
   for (int z = 0; z < g.nz; ++z)
     for (int y = 0; y < g.ny; ++y)
       for (int x = 0; x < g.nx; ++x)
@@ -61,6 +62,7 @@ template <class Real_T> void variantsAgree() {
           const std::size_t k = g.index(x, y, z);
           ASSERT_EQ(a.pop(i)[k], b.pop(i)[k]);
           ASSERT_EQ(a.pop(i)[k], c.pop(i)[k]);
+          ASSERT_EQ(a.pop(i)[k], d.pop(i)[k]);
         }
   // Pull semantics: with omega = 0 (tau -> infinity is not allowed, so check the streaming of a
   // marked population through the Split kernel at equilibrium instead): mass is conserved.
