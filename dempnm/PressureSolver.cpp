@@ -14,6 +14,12 @@ struct PressureSolver::Impl {
   cholmod_common common;
   cholmod_sparse* a = nullptr;
   cholmod_factor* l = nullptr;
+  // Simplicial copy of l for repeated solves: made at the second solve after a factorisation
+  // (a re-solve), where plain triangular sweeps beat the supernodal ones on the reference BLAS
+  // (BM_PnmResolve CPU, loaded machine: 1000 spheres 0.71 -> 0.41 ms, periodic 1.77 -> 0.85 ms;
+  // 8000: 17-19 ms either way, within the noise). Costs a copy of the factor while it lives.
+  cholmod_factor* ls = nullptr;
+  int solvesSinceFactorize = 0;
   cholmod_dense* b = nullptr;
   cholmod_dense* x = nullptr;
   cholmod_dense* y = nullptr;
@@ -113,12 +119,20 @@ void PressureSolver::factorize(const std::vector<double>& pairWeight,
                              "status " +
                              std::to_string(m.common.status) + ", column " + std::to_string(m.l->minor) +
                              "); a pore has no path to a fixed pressure");
+  if (m.ls)
+    cholmod_free_factor(&m.ls, &m.common);
+  m.solvesSinceFactorize = 0;
 }
 
 void PressureSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {
   Impl& m = *impl_;
   std::copy(rhs.begin(), rhs.end(), static_cast<double*>(m.b->x));
-  if (!cholmod_solve2(CHOLMOD_A, m.l, m.b, nullptr, &m.x, nullptr, &m.y, &m.e, &m.common))
+  if (++m.solvesSinceFactorize == 2 && m.l->is_super) {
+    m.ls = cholmod_copy_factor(m.l, &m.common);
+    if (m.ls)
+      cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, m.ls, &m.common);
+  }
+  if (!cholmod_solve2(CHOLMOD_A, m.ls ? m.ls : m.l, m.b, nullptr, &m.x, nullptr, &m.y, &m.e, &m.common))
     throw std::runtime_error("pnm pressure solver: cholmod_solve2 failed");
   const auto* xs = static_cast<const double*>(m.x->x);
   x.assign(xs, xs + n_);
