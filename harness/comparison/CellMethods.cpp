@@ -2,10 +2,11 @@
 #include "harness/comparison/CellMethods.hpp"
 
 #include "dempnm/PnmCoupling.hpp"
-#include "lbm/LbmCoupling.hpp"
+#include "lbm/LbmFluidModel.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 namespace harness::comparison {
@@ -18,26 +19,30 @@ dem::Box cellBox(const CellParameters& cell) {
 
 // tau from the target lattice slip: nu_lu = U_s,lu N / Re, tau = 3 nu_lu + 1/2, capped at maxTau and
 // floored at 0.505 (lbm::stableTauRange).
-lbm::LbmCouplingOptions lbmOptions(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& s) {
-  lbm::LbmCouplingOptions o;
-  o.box = cellBox(cell);
-  o.diameter = cell.diameter;
-  o.resolution = s.resolution;
-  o.viscosity = flow.viscosity;
-  o.density = flow.density;
+lbm::LbmFluidConfig lbmConfig(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& s) {
+  lbm::LbmFluidConfig c;
+  c.box = cellBox(cell);
+  c.periodic = {true, true, true};
+  c.diameter = cell.diameter;
+  c.viscosity = flow.viscosity;
+  c.density = flow.density;
+  c.expectedSpeed = flow.superficialSlip / cell.porosity;
+  c.bodyForce = {0.0, 0.0, cell.driveGradient()};
+  c.addGradientForce = true;
+  c.options.resolution = s.resolution;
+  c.options.collision = lbm::Collision::Trt;
+  c.options.boundaryLaw = lbm::BoundaryLaw::Bouzidi;
+  c.options.precision = lbm::precisionFromName(s.precision);
   const double nuLu = s.latticeSlip * s.resolution / flow.reynolds;
-  o.tau = std::clamp(3.0 * nuLu + 0.5, 0.505, s.maxTau);
-  o.precision = lbm::precisionFromName(s.precision);
-  o.bodyForce = {0.0, 0.0, cell.driveGradient()};
-  o.addGradientForce = true;
-  return o;
+  c.options.tau = std::clamp(3.0 * nuLu + 0.5, 0.505, s.maxTau);
+  c.options.magic = s.magic;
+  c.tauKey = "LbmSettings::maxTau / latticeSlip (harness/comparison/CellMethods.hpp)";
+  c.resolutionKey = "SuiteParameters::resolution (harness/suites/PeriodicCellSuite.cpp)";
+  c.speedKey = "the Reynolds number";
+  return c;
 }
 
 } // namespace
-
-double lbmFluidTimeStep(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings) {
-  return lbm::LbmCoupling::timeStepFor(lbmOptions(cell, flow, settings));
-}
 
 MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const PnmSettings& settings) {
   if (!(settings.fluidTimeStep > 0.0))
@@ -67,15 +72,21 @@ MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const
 }
 
 MethodFactory lbmMethod(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings) {
-  const lbm::LbmCouplingOptions o = lbmOptions(cell, flow, settings);
-  return [o](const dem::Scene&) {
-    auto model = std::make_unique<lbm::LbmCoupling>(o);
-    const lbm::LbmCoupling* raw = model.get();
+  const lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
+  return [config](const dem::Scene&) {
+    auto model = std::make_unique<lbm::LbmFluidModel>(config, &std::cerr);
+    const lbm::LbmFluidModel* raw = model.get();
     CoupledMethod m;
     m.name = "lbm";
     m.model = std::move(model);
-    m.meanFluidVelocityZ = [raw] { return raw->meanFluidVelocity().z; };
-    m.diagnostics = [raw] { return raw->diagnostics(); };
+    m.meanFluidVelocityZ = [raw] { return raw->fluidMomentum().z / raw->fluidMass(); };
+    m.diagnostics = [raw, config] {
+      return std::vector<std::pair<std::string, double>>{{"tau", config.options.tau},
+                                                         {"magic", config.options.magic},
+                                                         {"cells_per_diameter", config.options.resolution},
+                                                         {"lbm_steps", static_cast<double>(raw->steps())},
+                                                         {"dt_s", raw->fluidTimeStep()}};
+    };
     return m;
   };
 }

@@ -1,6 +1,6 @@
 // CellMethods: how the periodic-cell comparison builds its two fluid models, DEM-PNM and DEM-LBM,
-// from the modules' public classes (dempnm::PnmCoupling, lbm::LbmFluidModel), with the drive of
-// the cell (harness/comparison/CoupledRun.hpp) translated into each model's terms:
+// from the modules' public classes (dempnm::PnmCoupling, lbm::LbmFluidModel — the LBM engineer's class), with
+// the drive of the cell (harness/comparison/CoupledRun.hpp) translated into each model's terms:
 // - PNM: periodic in x and y, inlet (bottom) and outlet (top) at fixed pressures; the pressure
 //   difference starts at G L_z and is relaxed each fluid step so that the particle-fluid force
 //   balances the bed's buoyant weight (the paper's "suitable pressure difference", Fig. 4 style
@@ -29,11 +29,10 @@ struct LbmSettings {
   double latticeSlip = 0.01; // target superficial slip in lattice units (sets tau with the Re)
   double maxTau = 1.0;       // tau is min(maxTau, from latticeSlip)
   std::string precision = "double";
+  // TRT magic parameter: 1/4, the "most stable" choice (physics.md 5.2); with 3/16 the Re = 100 run
+  // at 8 cells per diameter (tau = 0.505) diverged within 100 steps (notes/comparison.md).
+  double magic = 0.25;
 };
-
-// The LBM fluid step for these settings (s), without building the lattice; the PNM uses the same
-// exchange interval so both methods couple at the same times.
-double lbmFluidTimeStep(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings);
 
 MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const PnmSettings& settings);
 MethodFactory lbmMethod(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings);

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -191,6 +192,9 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
     r.blockSlip.push_back(slip);
     r.blockRms.push_back(rms);
     r.settleBlocks = b + 1;
+    std::cerr << "    " << r.method << " settle block " << b + 1 << ": t = " << sim.time()
+              << " s, slip = " << slip << " m/s, rms v_z = " << rms << " m/s, wall " << clock.wallSeconds()
+              << " s\n";
     if (b + 1 >= control.minSettleBlocks && b > 0) {
       const bool slipSteady = std::fabs(slip - prevSlip) <= control.slipTolerance * std::fabs(slip);
       const bool rmsSteady = std::fabs(rms - prevRms) <= control.fluctuationTolerance * std::max(rms, 1e-300);

@@ -38,6 +38,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,13 +50,16 @@ using namespace comparison;
 
 struct SuiteParameters {
   std::vector<double> reynolds{0.1, 1.0, 10.0, 100.0};
-  double resolution = 8.0;                             // LBM cells per diameter of the coupled runs
-  std::vector<double> staticResolutions{6, 8, 10, 12}; // fixed-bed LBM permeability series
-  std::vector<double> dynamicResolutions;              // extra coupled LBM runs at retessellationRe
-  double blockRelaxationTimes = 8.0;                   // settle block, in relaxation times tau_p
-  double windowRelaxationTimes = 24.0;                 // sampling window
-  double sampleRelaxationTimes = 1.0;                  // between samples
-  int maxSettleBlocks = 6;
+  double resolution = 8.0;                     // LBM cells per diameter of the coupled runs
+  std::vector<double> staticResolutions{6, 8}; // fixed-bed LBM permeability series
+  std::vector<double> dynamicResolutions;      // extra coupled LBM runs at retessellationRe
+  double blockRelaxationTimes = 3.0;           // settle block, in relaxation times tau_p
+  double windowRelaxationTimes = 8.0;          // sampling window
+  double sampleRelaxationTimes = 0.5;          // between samples
+  // DEM-PNM fluid step (exchange interval), in relaxation times; DEM-LBM exchanges every lattice
+  // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
+  double pnmStepRelaxationTimes = 0.2;
+  int maxSettleBlocks = 4;
   double retessellationRe = 1.0;
   std::size_t pdfBins = 40;
 };
@@ -85,6 +89,7 @@ SuiteParameters parametersFor(bool quick) {
     p.resolution = 40.0;
     p.staticResolutions = {10, 20, 30, 40};
     p.dynamicResolutions = {10, 20, 30};
+    p.blockRelaxationTimes = 8.0;
     p.windowRelaxationTimes = 200.0;
     p.maxSettleBlocks = 20;
   }
@@ -192,6 +197,7 @@ public:
     if (partEnabled("static"))
       staticPermeability(context, p, cell, packing, out, md);
 
+    std::optional<RunResult> lbmAtStudyRe;
     std::vector<double> reDone, hel, ks, w1, fRel, kRel, costPnm, costLbm, reMeasPnm, reMeasLbm;
     md << "\n### Coupled runs\n\n"
        << "| Re (nominal) | mu (Pa s) | method | steady | settle (s) | window samples | measured Re | "
@@ -211,7 +217,7 @@ public:
         LbmSettings ls;
         ls.resolution = p.resolution;
         PnmSettings ps;
-        ps.fluidTimeStep = lbmFluidTimeStep(cell, flow, ls);
+        ps.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
         std::cerr << "  DEM-PNM ...\n";
         pnm = runCoupled(scene, cell, flow, pnmMethod(cell, flow, ps), control);
         std::cerr << "  DEM-LBM ...\n";
@@ -269,6 +275,8 @@ public:
       out.datasets.push_back({"/periodic_cell/Re_" + reLabel(re) + "/pdf_edges", cmp.a.edges, {}, "1"});
       metricsTable << fmt::format("| {:g} | {:.4f} | {:.4f} | {:.4g} | {:.4g} | {:.4g} |\n", re,
                                   cmp.hellinger, cmp.ks, cmp.w1, cmp.forceRel, cmp.permRel);
+      if (re == p.retessellationRe)
+        lbmAtStudyRe = lbm;
       reDone.push_back(re);
       hel.push_back(cmp.hellinger);
       ks.push_back(cmp.ks);
@@ -347,6 +355,8 @@ public:
 
     if (partEnabled("retess"))
       retessellationStudy(context, p, cell, scene, out, md);
+    if (partEnabled("resolution") && !p.dynamicResolutions.empty())
+      resolutionStudy(context, p, cell, scene, lbmAtStudyRe, out, md);
     out.markdown = md.str();
     return out;
   }
@@ -442,15 +452,70 @@ private:
     }
   }
 
+  // Coupled DEM-LBM at retessellationRe on coarser lattices against the main resolution: how the
+  // LBM reference itself moves with resolution (measured Re, apparent permeability, v' spread and the
+  // distances to the finest run).
+  static void resolutionStudy(const SuiteContext& context, const SuiteParameters& p,
+                              const CellParameters& cell, const dem::Scene& scene,
+                              std::optional<RunResult> finest, SuiteResult& out, std::ostringstream& md) {
+    const FlowPoint flow = flowPointFor(cell, p.retessellationRe);
+    const RunControl control = controlFor(p, flow, context.threads);
+    md << "\n### DEM-LBM convergence with resolution (coupled, Re = " << p.retessellationRe << ")\n\n";
+    try {
+      if (!finest) {
+        LbmSettings ls;
+        ls.resolution = p.resolution;
+        finest = runCoupled(scene, cell, flow, lbmMethod(cell, flow, ls), control);
+      }
+      md << "| cells/d | measured Re | k_app (m^2) | std v' | hellinger vs finest | ks vs finest | wall (s) "
+            "|\n"
+            "|---|---|---|---|---|---|---|\n";
+      std::vector<double> ns, ks;
+      for (double n : p.dynamicResolutions) {
+        LbmSettings ls;
+        ls.resolution = n;
+        const RunResult r = runCoupled(scene, cell, flow, lbmMethod(cell, flow, ls), control);
+        const Comparison cmp = compare(r, *finest, p.pdfBins);
+        CaseResult c = costCase(r, fmt::format("lbm resolution N={:g} Re={:g}", n, p.retessellationRe));
+        c.params = {{"re", p.retessellationRe}, {"cells_per_diameter", n}};
+        c.metrics["hellinger"] = cmp.hellinger;
+        c.metrics["ks"] = cmp.ks;
+        c.metrics["wasserstein1"] = cmp.w1;
+        c.metrics["permeability_rel_error"] = cmp.permRel;
+        c.reference = ReferenceValue{finest->apparentPermeability,
+                                     fmt::format("DEM-LBM at {:g} cells/d_p", p.resolution)};
+        out.cases.push_back(c);
+        md << fmt::format("| {:g} | {:.4g} | {:.4g} | {:.4g} | {:.4f} | {:.4f} | {:.1f} |\n", n,
+                          r.measuredReynolds, r.apparentPermeability, stdev(fluctuation(r.vzRelative)),
+                          cmp.hellinger, cmp.ks, r.wall_s);
+        ns.push_back(n);
+        ks.push_back(r.apparentPermeability);
+      }
+      md << fmt::format("| {:g} | {:.4g} | {:.4g} | {:.4g} | 0 | 0 | {:.1f} |\n", p.resolution,
+                        finest->measuredReynolds, finest->apparentPermeability,
+                        stdev(fluctuation(finest->vzRelative)), finest->wall_s);
+      ns.push_back(p.resolution);
+      ks.push_back(finest->apparentPermeability);
+      PlotSpec conv;
+      conv.name = "periodic-cell-lbm-dynamic-convergence";
+      conv.title = "Coupled DEM-LBM: apparent permeability vs resolution";
+      conv.xLabel = "cells per diameter";
+      conv.yLabel = "k_app = mu U_s / G (m^2)";
+      conv.series = {{"DEM-LBM", ns, ks, {}, "linepoints"}};
+      conv.caption = "Apparent permeability of the quasi-steady coupled cell against LBM resolution.";
+      out.plots.push_back(makePlot(conv, context.outDir));
+    } catch (const std::exception& e) {
+      md << "**The resolution study stopped with an error:** `" << e.what() << "`\n";
+    }
+  }
+
   static void retessellationStudy(const SuiteContext& context, const SuiteParameters& p,
                                   const CellParameters& cell, const dem::Scene& scene, SuiteResult& out,
                                   std::ostringstream& md) {
     const FlowPoint flow = flowPointFor(cell, p.retessellationRe);
     RunControl control = controlFor(p, flow, context.threads);
     PnmSettings threshold, every;
-    LbmSettings ls;
-    ls.resolution = p.resolution;
-    threshold.fluidTimeStep = every.fluidTimeStep = lbmFluidTimeStep(cell, flow, ls);
+    threshold.fluidTimeStep = every.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
     every.retessellationFraction = 0.0;
     md << "\n### Re-tessellation policy (DEM-PNM, Re = " << p.retessellationRe << ")\n\n";
     try {
