@@ -14,12 +14,13 @@ const std::map<std::string, SuiteFactory>& suiteRegistry() {
       {"dem", makeDemSuite},
       {"bed", makeBedSuite},
       {"stability", makeStabilitySuite},
+      {"periodic-cell", makePeriodicCellSuite},
   };
   return registry;
 }
 
 const std::vector<std::string>& quickSuiteParts() {
-  static const std::vector<std::string> parts = {"dem", "bed", "stability"};
+  static const std::vector<std::string> parts = {"dem", "periodic-cell", "bed", "stability"};
   return parts;
 }
 

@@ -14,4 +14,6 @@ std::unique_ptr<Suite> makeDemSuite(); // "dem": restitution, Hertz contact dura
 std::unique_ptr<Suite> makeBedSuite(); // "bed": fixed-bed dP against U, u_mf vs Ergun and Wen-Yu (issue 6)
 std::unique_ptr<Suite> makeStabilitySuite(); // "stability": hard cases that must stay finite or stop clearly (issue 6)
 
+std::unique_ptr<Suite> makePeriodicCellSuite(); // "periodic-cell": DEM-PNM vs DEM-LBM, paper 3.1 (issue 5)
+
 } // namespace harness
