@@ -20,6 +20,10 @@
 //   the limit and F_t = mu_s |F_n| (sliding, no tangential damping), as in LIGGGHTS.
 //   |F_n| is max(0, normal contact force (elastic + damping)), van der Waals excluded: near the end
 //   of a damped impact the Tsuji force turns tensile, and a tensile force carries no friction.
+// - Contact point: for a pair, the middle of the overlap (lever arms R_i - delta/2, R_j - delta/2,
+//   used for the relative velocity and the torques), which makes the pair conserve angular momentum
+//   exactly (with lever arms R_i, R_j the moments leave a residual delta n x F_t). Against a wall the
+//   lever arm is R_i (the wall takes up angular momentum anyway; rigid-body theory uses R).
 // - Rolling resistance (constant-torque, "CDT", Zhou et al. 1999 Physica A 269:536 with a
 //   dimensionless mu_r as Scene.hpp states): M_r,i = -mu_r R* |F_n| w_hat, where w is the relative
 //   rolling angular velocity (w_i - w_j) minus its component along n (twist is not rolling).

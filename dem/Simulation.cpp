@@ -736,7 +736,10 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
         const double sq = std::sqrt(rStar * overlap); // sqrt(R* delta)
         const double sqm = std::sqrt(mStar * sq);
         // Relative velocity of j with respect to i at the contact point.
-        const Vec3 vrel = vs[j] - vi - cross(wi * ri + ws[j] * rj, nrm);
+        // Contact point at the middle of the overlap: lever arms R - delta/2 for both spheres, so the
+        // moments of the pair forces cancel and angular momentum is conserved exactly.
+        const double armI = ri - 0.5 * overlap, armJ = rj - 0.5 * overlap;
+        const Vec3 vrel = vs[j] - vi - cross(wi * armI + ws[j] * armJ, nrm);
         const double vn = dot(vrel, nrm);
         const double fn = mp.hertz43E * sq * overlap - mp.normalDamping * sqm * vn; // > 0 repulsive
         force -= nrm * fn;
@@ -758,8 +761,8 @@ void Simulation::Impl::pairRange(std::size_t begin, std::size_t end, Vec3* fOut,
           touching[k] = 1;
           force += ft;
           const Vec3 nxf = cross(nrm, ft);
-          ti += nxf * ri;
-          tOut[j] += nxf * rj;
+          ti += nxf * armI;
+          tOut[j] += nxf * armJ;
         }
         if constexpr (Rolling) {
           Vec3 wr = wi - ws[j];

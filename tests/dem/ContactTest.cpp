@@ -260,6 +260,40 @@ TEST(VanDerWaals, EqualSphereAndSmallGapLimits) {
   EXPECT_NEAR(dem::vanDerWaalsSpherePlane(H, r, 1e-7), eq3(H, r, 1e3, 1e-7), 1e-6 * eq3(H, r, 1e3, 1e-7));
 }
 
+// Pair contact with sliding and rolling friction: linear momentum and angular momentum about the
+// origin, sum m x x v + I w, are conserved (reference: Newton's third law for forces, and the pair
+// torques R_i n x F_t, R_j n x F_t plus the opposite rolling torques cancel the moment of the
+// contact forces). Checks the torque signs of the pair kernel. Tolerance 1e-9 of the initial scale.
+TEST(PairContact, FrictionalObliqueImpactConservesMomentumAndAngularMomentum) {
+  dem::Scene s = contactScene(bead(0.5, 0.5, 0.1));
+  s.effects.slidingFriction = dem::SlidingFrictionEffect{};
+  s.effects.rollingFriction = dem::RollingFrictionEffect{};
+  s.particles.push_back(sphere({-1.05 * kR, -0.3 * kR, 0}, kR, {0.2, 0.05, 0}, {0, 0, 40}));
+  s.particles.push_back(sphere({1.05 * kR, 0.3 * kR, 0.1 * kR}, 0.8 * kR, {-0.2, 0, 0.03}, {-20, 10, 0}));
+  dem::Simulation sim(s);
+  const auto momenta = [&](Vec3& p, Vec3& l) {
+    p = {};
+    l = {};
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double m = sim.masses()[i], r = sim.radii()[i];
+      p += sim.velocities()[i] * m;
+      l +=
+          cross(sim.positions()[i], sim.velocities()[i] * m) + sim.angularVelocities()[i] * (0.4 * m * r * r);
+    }
+  };
+  Vec3 p0, l0, p1, l1;
+  momenta(p0, l0);
+  ASSERT_GT(runThroughContact(sim), 10u);
+  momenta(p1, l1);
+  const double pScale = sim.masses()[0] * 0.2, lScale = pScale * kR;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(p1[k], p0[k], 1e-9 * pScale);
+    EXPECT_NEAR(l1[k], l0[k], 1e-9 * lScale);
+  }
+  // Friction acted: spins changed.
+  EXPECT_GT(norm(sim.angularVelocities()[0] - Vec3{0, 0, 40}), 1.0);
+}
+
 // A contact across a periodic face equals the same contact in the interior, to round-off.
 TEST(Periodic, ContactAcrossBoundaryEqualsInteriorContact) {
   const auto run = [](double xOffset, bool periodicX) {
