@@ -41,8 +41,10 @@ const dem::PermeabilityProblem& benchProblem(int n, bool periodic) {
 }
 
 void reportNetwork(benchmark::State& state, const dempnm::FlowNetwork& net) {
-  state.counters["particles"] =
-      static_cast<double>(net.tessellation().sites.size() - net.tessellation().ghostSites);
+  int particles = 0;
+  for (const dempnm::Site& s : net.tessellation().sites)
+    particles += s.particle >= 0 && s.shift == std::array<int, 3>{0, 0, 0} ? 1 : 0;
+  state.counters["particles"] = particles;
   state.counters["pores"] = static_cast<double>(net.tessellation().pores.size());
   state.counters["throats"] = static_cast<double>(net.tessellation().throats.size());
   state.counters["factor_nnz"] = static_cast<double>(net.factorNonzeros());
