@@ -223,7 +223,8 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
           p[axis] = k;
           p[(axis + 1) % 3] = u;
           p[(axis + 2) % 3] = v;
-          if (geo.owner(geo.shape().index(p[0], p[1], p[2])) == Geometry::Fluid) {
+          const std::int32_t o = geo.owner(geo.shape().index(p[0], p[1], p[2]));
+          if (o == Geometry::Fluid || o == Geometry::Open) {
             s += solver->cell(p[0], p[1], p[2]).density;
             ++c;
           }

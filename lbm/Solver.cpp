@@ -270,7 +270,7 @@ private:
     std::vector<double> acc(6 * np + 3, 0.0);
     double* accp = acc.data();
     const std::size_t accn = acc.size();
-#pragma omp parallel for schedule(static) reduction(+ : accp[:accn]) if (nl >= 20000)
+#pragma omp parallel for schedule(static) reduction(+ : accp[:accn]) if (nl >= 200000)
     for (long long k = 0; k < nl; ++k) {
       const Link& l = links[k];
       if (own[l.fluid] != Geometry::Fluid)
