@@ -114,3 +114,34 @@ TEST(LbmZickHomsy, FloatPrecisionMatchesDouble) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(LbmOpenBoundaries, PressureDrivenColumnMatchesPeriodicCell) {
+  // Four SC cells stacked along z, periodic in x and y, pressure inlet/outlet on the z faces:
+  // the same array as the periodic unit cell, so k must agree. Tolerance 2 %: the equilibrium
+  // pressure planes perturb the first and last half cell (measured 1.2 % at 12 cells per d) and
+  // the gradient is read between the first and last interior planes.
+  const double phi = 0.216, d = 1e-3, a = 0.5 * d;
+  const double L = a / reference::zick_homsy::radiusOverCell(phi);
+  auto periodic = scCell(phi, d);
+  periodic.axis = 2;
+  dem::PermeabilityProblem column = periodic;
+  column.packing.box.hi.z = 4 * L;
+  column.packing.periodic = {true, true, false};
+  column.packing.centre.clear();
+  column.packing.radius.clear();
+  for (int k = 0; k < 4; ++k) {
+    column.packing.centre.push_back({0.5 * L, 0.5 * L, (k + 0.5) * L});
+    column.packing.radius.push_back(a);
+  }
+  const auto o = opts(12, lbm::BoundaryLaw::Bouzidi);
+  const auto rp = lbm::computePermeability(periodic, o);
+  const auto rc = lbm::computePermeability(column, o);
+  std::printf("pressure-driven column vs periodic cell: k ratio %.5f, force balance %.2e\n",
+              rc.permeability_m2 / rp.permeability_m2, rc.force_balance_rel_error);
+  EXPECT_NEAR(rc.permeability_m2 / rp.permeability_m2, 1.0, 0.02);
+  EXPECT_LT(rc.force_balance_rel_error, 1e-3);
+}
+
+} // namespace
