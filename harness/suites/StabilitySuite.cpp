@@ -31,6 +31,7 @@
 #include "lbm/Units.hpp"
 #include "reference/beetstra/beetstra.hpp"
 #include "reference/ergun/ergun.hpp"
+#include "reference/hertz/hertz.hpp"
 #include "reference/rayleigh/rayleigh.hpp"
 #include "reference/van_der_waals/van_der_waals.hpp"
 #include "reference/zick_homsy/zick_homsy.hpp"
@@ -240,8 +241,10 @@ Verdict pnmSimpleCubic(CaseResult& c, bool quick) {
   const double phi = 0.4, d = 0.01;
   dem::PermeabilityProblem problem = simpleCubicProblem(phi, d, quick ? 3 : 6);
   const dem::PermeabilityResult r = dempnm::computePermeability(problem, {});
-  const bool finite =
-      std::isfinite(r.permeability_m2) && r.permeability_m2 > 0.0 && std::isfinite(r.force_balance_rel_error);
+  // Bounded also means the forces still balance the pressure drop: the network's forces sum to
+  // dP A to ~1e-13 on regular packings (README), so 1e-3 flags force lost in degenerate cells.
+  const bool finite = std::isfinite(r.permeability_m2) && r.permeability_m2 > 0.0 &&
+                      std::isfinite(r.force_balance_rel_error) && r.force_balance_rel_error < 1e-3;
   c.params = {{"phi", phi}, {"spheres", static_cast<double>(problem.packing.size())}};
   c.metrics = {{"k_over_d2", r.k_over_d2},
                {"k_over_d2_zick_homsy", reference::zick_homsy::permeabilityOverD2(phi)},
@@ -478,31 +481,42 @@ Verdict pnmCoupledParticlesLeaveTop(CaseResult& c, bool quick) {
 
 Verdict demRayleighLimit(CaseResult& c, bool quick, double fraction) {
   // A bed settling under gravity at dt = fraction x dt_R: 1.0 (the limit, five times the paper's 0.2)
-  // and 0.2 as the control. Bounded means the
-  // kinetic energy never exceeds the potential energy released by the fall (sum m g z0), and the
-  // final overlaps stay below the 5 % instability limit; a stop must name step and particle.
-  const double r = 1e-3;
-  const dem::Box box{{0, 0, 0}, {8 * r, 8 * r, (quick ? 16 : 32) * r}};
+  // and 0.2 as the control. Bounded means the kinetic energy never exceeds the potential energy
+  // released by the fall (sum m g z0) and the final overlaps stay below the 5 % instability limit;
+  // a stop must name step and particle. E = 1e8 Pa (not the paper's 1e7) so that the physical Hertz
+  // overlap of the hardest impact (a fall over the whole column, reference/hertz) stays near 2 % of
+  // the radius: only the time step, not the softness, can push an overlap past 5 %.
+  const double r = 1e-3, height = 16 * r;
+  const dem::Box box{{0, 0, 0}, {(quick ? 8 : 16) * r, (quick ? 8 : 16) * r, height}};
   dem::Scene s = emptyScene(box, {true, true, false});
+  s.materials[0].youngModulus = 1e8;
+  const dem::Material m = s.materials[0];
   s.effects.gravity = dem::GravityEffect{};
   s.walls.push_back(dem::PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, 0});
   const dem::Packing loose = dem::loosePacking(box, {true, true, false}, r, 0.1, 5, 0.25);
   double potential = 0.0;
-  const double mass = glass().density * 4.0 / 3.0 * M_PI;
   for (std::size_t i = 0; i < loose.size(); ++i) {
     dem::ParticleInit p;
     p.position = loose.centre[i];
     p.radius = loose.radius[i];
     s.particles.push_back(p);
-    potential += mass * std::pow(p.radius, 3) * 9.81 * p.position.z;
+    potential += m.density * 4.0 / 3.0 * M_PI * std::pow(p.radius, 3) * 9.81 * p.position.z;
   }
   s.run.rayleighFraction = fraction;
   s.run.duration = quick ? 0.05 : 0.2;
-  const double dtR =
-      reference::rayleigh::timeStep(r * 0.9, glass().density, glass().youngModulus, glass().poissonRatio);
+  const double rMin = 0.9 * r;
+  const double dtR = reference::rayleigh::timeStep(rMin, m.density, m.youngModulus, m.poissonRatio);
+  // Hardest impact: two of the smallest spheres meeting at the free-fall speed over the column.
+  const double mSmall = m.density * 4.0 / 3.0 * M_PI * rMin * rMin * rMin;
+  const double eStar =
+      reference::hertz::effectiveModulus(m.youngModulus, m.poissonRatio, m.youngModulus, m.poissonRatio);
+  const double physicalOverlap =
+      reference::hertz::maxOverlap(mSmall / 2.0, rMin / 2.0, eStar, std::sqrt(2.0 * 9.81 * height)) / rMin;
   c.params = {{"rayleigh_fraction", fraction},
               {"particles", static_cast<double>(s.particles.size())},
-              {"rayleigh_step_s", dtR}};
+              {"rayleigh_step_s", dtR},
+              {"young_modulus_pa", m.youngModulus}};
+  c.metrics["hertz_overlap_hardest_impact"] = physicalOverlap;
   try {
     dem::Simulation sim(s);
     double maxKinetic = 0.0;
@@ -510,17 +524,20 @@ Verdict demRayleighLimit(CaseResult& c, bool quick, double fraction) {
         s.run.duration,
         [&](const dem::Simulation& state) { maxKinetic = std::max(maxKinetic, state.kineticEnergy()); },
         s.run.duration / 100.0);
-    c.metrics = {{"max_kinetic_over_potential", maxKinetic / potential},
-                 {"final_max_overlap_fraction", sim.maxOverlapFraction()},
-                 {"time_step_s", sim.timeStep()}};
+    c.metrics["max_kinetic_over_potential"] = maxKinetic / potential;
+    c.metrics["final_max_overlap_fraction"] = sim.maxOverlapFraction();
+    c.metrics["time_step_s"] = sim.timeStep();
     const bool bounded =
         maxKinetic <= potential && sim.maxOverlapFraction() < 0.05 && allFinite(sim.positions());
     return {bounded, "max KE / released PE = " + fmtNumber(maxKinetic / potential) + ", final max overlap " +
-                         fmtNumber(sim.maxOverlapFraction())};
+                         fmtNumber(sim.maxOverlapFraction()) +
+                         " (Hertz, hardest impact: " + fmtNumber(physicalOverlap) + ")"};
   } catch (const dem::InstabilityError& e) {
     c.metrics["step"] = static_cast<double>(e.step());
     c.metrics["particle"] = static_cast<double>(e.particle());
-    return {containsNoCase(e.what(), "step"), std::string("stopped with a diagnostic: ") + e.what()};
+    return {containsNoCase(e.what(), "step"), std::string("stopped with a diagnostic: ") + e.what() +
+                                                  " (Hertz overlap of the hardest impact " +
+                                                  fmtNumber(physicalOverlap) + ")"};
   }
 }
 
