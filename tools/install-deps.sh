@@ -3,7 +3,12 @@
 set -euo pipefail
 packages=(cmake ninja-build g++ git libeigen3-dev libcgal-dev libsuitesparse-dev libhdf5-dev libgtest-dev
           libbenchmark-dev libtoml11-dev libcli11-dev libfmt-dev python3 python3-matplotlib python3-h5py
-          python3-numpy clang-format)
+          python3-numpy clang-format
+          # OpenBLAS, serial build: becomes libblas.so.3/liblapack.so.3 through Debian's alternatives.
+          # Supernodal CHOLMOD (the pore-network pressure solve) is BLAS-bound; against the reference
+          # netlib BLAS it cuts BM_PnmRebuildPeriodic/8000 from 3.55 to 1.09 s CPU (notes/pnm.md).
+          # Serial, not pthread/openmp: no thread pool to oversubscribe the cores or fight OpenMP.
+          libopenblas0-serial)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
