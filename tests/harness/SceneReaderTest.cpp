@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -290,6 +294,75 @@ TEST(SceneReader, FluidOverrideSelectsTheModel) {
   EXPECT_EQ(scene.fluid->model, "lbm");
   EXPECT_DOUBLE_EQ(scene.fluid->parameters.at("resolution"), 8.0);
   EXPECT_DOUBLE_EQ(scene.fluid->viscosity, 1.8e-5);
+}
+
+} // namespace
+
+namespace {
+
+const std::string kSources = R"(effects = ["gravity", "hertz_mindlin"]
+[domain]
+lo = [0.0, 0.0, 0.0]
+hi = [0.01, 0.01, 0.03]
+periodic = ["x", "y"]
+[[materials]]
+name = "glass"
+density = 2500.0
+young_modulus = 1e7
+poisson_ratio = 0.3
+restitution = 0.5
+[run]
+duration = 0.01
+time_step = 1e-5
+)";
+
+TEST(SceneReader, DepositionSourceInsertsLooselyAndSetsSettling) {
+  const auto text = kSources + "[[particles]]\nsource = \"deposition\"\nradius = 5e-4\ncount = 100\n"
+                               "solid_fraction = 0.2\nseed = 3\nsettle_time = 0.05\n";
+  const dem::Scene scene = harness::parseScene(text, "scene.toml", ".");
+  ASSERT_TRUE(scene.settling);
+  EXPECT_DOUBLE_EQ(scene.settling->duration, 0.05);
+  // The insertion layer is sized for 100 spheres at solid fraction 0.2: the generator fills it
+  // to that fraction, so the count is 100 up to rounding of the layer.
+  EXPECT_NEAR(static_cast<double>(scene.particles.size()), 100.0, 3.0);
+  double top = 0.0;
+  for (const auto& p : scene.particles)
+    top = std::max(top, p.position.z + p.radius);
+  const double layer = 100 * 4.0 / 3.0 * M_PI * std::pow(5e-4, 3) / (0.2 * 1e-4);
+  EXPECT_LE(top, layer * 1.0001);
+}
+
+TEST(SceneReader, DepositionNeedsGravity) {
+  auto text =
+      replaced(kSources, "effects = [\"gravity\", \"hertz_mindlin\"]", "effects = [\"hertz_mindlin\"]");
+  text += "[[particles]]\nsource = \"deposition\"\nradius = 5e-4\nseed = 3\n";
+  expectError(
+      text,
+      {lineOf(text, "source = \"deposition\""), "particles[0]", "source", {"needs effect \"gravity\""}});
+}
+
+TEST(SceneReader, RandomSourceReachesTargetPorosity) {
+  const auto text = kSources + "[[particles]]\nsource = \"random\"\nporosity = 0.7\nradius = 1e-3\nseed = 5\n"
+                               "lo = [0.0, 0.0, 0.0]\nhi = [0.01, 0.01, 0.01]\n";
+  const dem::Scene scene = harness::parseScene(text, "scene.toml", ".");
+  double solid = 0.0;
+  for (const auto& p : scene.particles)
+    solid += 4.0 / 3.0 * M_PI * std::pow(p.radius, 3);
+  EXPECT_NEAR(1.0 - solid / 1e-6, 0.7, 1e-9); // the generator scales radii to the exact solid volume
+}
+
+TEST(SceneReader, CsvSourceResolvesRelativeToTheScene) {
+  const auto dir = std::filesystem::temp_directory_path() / ("porebench_csv_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bed.csv") << "x,y,z,r\n0.002,0.002,0.002,0.001\n0.006,0.006,0.002,0.001\n";
+  const auto text = kSources + "[[particles]]\nsource = \"csv\"\nfile = \"bed.csv\"\nfixed = true\n";
+  const dem::Scene scene = harness::parseScene(text, "scene.toml", dir);
+  ASSERT_EQ(scene.particles.size(), 2u);
+  EXPECT_TRUE(scene.particles[1].fixed);
+  EXPECT_DOUBLE_EQ(scene.particles[1].position.x, 0.006);
+  const auto missing = kSources + "[[particles]]\nsource = \"csv\"\nfile = \"nothere.csv\"\n";
+  expectError(missing, {lineOf(missing, "file = "), "particles[0]", "file", {"nothere.csv"}});
+  std::filesystem::remove_all(dir);
 }
 
 } // namespace
