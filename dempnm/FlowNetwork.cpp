@@ -174,7 +174,22 @@ void FlowNetwork::classifyAndPattern() {
       pairs_.emplace_back(ua, ub);
     pairOf_[t] = it->second;
   }
-  solver_.setPattern(static_cast<int>(freeIndex_.size()), pairs_);
+  // Elimination order from the pore positions (mean of the pore's particle sites; wall sites
+  // sit far away): geometric nested dissection, NestedDissection.hpp.
+  std::vector<std::array<double, 3>> position(freeIndex_.size());
+  for (std::size_t u = 0; u < freeIndex_.size(); ++u) {
+    Vec3 sum;
+    int count = 0;
+    for (int s : tess_.pores[freeIndex_[u]].site)
+      if (tess_.sites[s].particle >= 0) {
+        sum += tess_.sites[s].position;
+        ++count;
+      }
+    if (count > 0)
+      sum = sum / static_cast<double>(count);
+    position[u] = {sum.x, sum.y, sum.z};
+  }
+  solver_.setPattern(static_cast<int>(freeIndex_.size()), pairs_, position);
   pressure_.assign(np, 0.0);
   flux_.assign(tess_.throats.size(), 0.0);
 }

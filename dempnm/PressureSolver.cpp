@@ -1,6 +1,8 @@
 // PressureSolver.cpp: CHOLMOD (SuiteSparse 5) behind the PressureSolver interface.
 #include "dempnm/PressureSolver.hpp"
 
+#include "dempnm/NestedDissection.hpp"
+
 #include <cholmod.h>
 
 #include <algorithm>
@@ -14,12 +16,9 @@ struct PressureSolver::Impl {
   cholmod_common common;
   cholmod_sparse* a = nullptr;
   cholmod_factor* l = nullptr;
-  // Simplicial copy of l for repeated solves: made at the second solve after a factorisation
-  // (a re-solve), where plain triangular sweeps beat the supernodal ones on the reference BLAS
-  // (BM_PnmResolve CPU, loaded machine: 1000 spheres 0.71 -> 0.41 ms, periodic 1.77 -> 0.85 ms;
-  // 8000: 17-19 ms either way, within the noise). Costs a copy of the factor while it lives.
-  cholmod_factor* ls = nullptr;
-  int solvesSinceFactorize = 0;
+  // Re-solves use the supernodal factor directly: with OpenBLAS its triangular solves beat a
+  // simplicial copy (BM_PnmResolve/8000 CPU 11.8 vs 18.0 ms; with the reference BLAS the copy
+  // had won at 1000 spheres, notes/pnm.md).
   cholmod_dense* b = nullptr;
   cholmod_dense* x = nullptr;
   cholmod_dense* y = nullptr;
@@ -59,7 +58,8 @@ struct PressureSolver::Impl {
 PressureSolver::PressureSolver() : impl_(std::make_unique<Impl>()) {}
 PressureSolver::~PressureSolver() = default;
 
-void PressureSolver::setPattern(int n, const std::vector<std::pair<int, int>>& pairs) {
+void PressureSolver::setPattern(int n, const std::vector<std::pair<int, int>>& pairs,
+                                const std::vector<std::array<double, 3>>& position) {
   Impl& m = *impl_;
   m.release();
   n_ = n;
@@ -94,7 +94,17 @@ void PressureSolver::setPattern(int n, const std::vector<std::pair<int, int>>& p
   std::memset(m.a->x, 0, sizeof(double) * nnz);
   for (int j = 0; j < n; ++j)
     static_cast<double*>(m.a->x)[m.diagPos[j]] = 1.0;
-  m.l = cholmod_analyze(m.a, &m.common);
+  if (!position.empty()) {
+    if (static_cast<int>(position.size()) != n)
+      throw std::invalid_argument("pnm pressure solver: " + std::to_string(position.size()) +
+                                  " positions for " + std::to_string(n) + " unknowns");
+    std::vector<int> perm = nestedDissectionOrder(position, pairs);
+    m.common.method[0].ordering = CHOLMOD_GIVEN;
+    m.l = cholmod_analyze_p(m.a, perm.data(), nullptr, 0, &m.common);
+    m.common.method[0].ordering = CHOLMOD_METIS;
+  } else {
+    m.l = cholmod_analyze(m.a, &m.common);
+  }
   if (!m.l || m.common.status < CHOLMOD_OK)
     throw std::runtime_error("pnm pressure solver: cholmod_analyze failed (status " +
                              std::to_string(m.common.status) + ")");
@@ -119,20 +129,12 @@ void PressureSolver::factorize(const std::vector<double>& pairWeight,
                              "status " +
                              std::to_string(m.common.status) + ", column " + std::to_string(m.l->minor) +
                              "); a pore has no path to a fixed pressure");
-  if (m.ls)
-    cholmod_free_factor(&m.ls, &m.common);
-  m.solvesSinceFactorize = 0;
 }
 
 void PressureSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {
   Impl& m = *impl_;
   std::copy(rhs.begin(), rhs.end(), static_cast<double*>(m.b->x));
-  if (++m.solvesSinceFactorize == 2 && m.l->is_super) {
-    m.ls = cholmod_copy_factor(m.l, &m.common);
-    if (m.ls)
-      cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, m.ls, &m.common);
-  }
-  if (!cholmod_solve2(CHOLMOD_A, m.ls ? m.ls : m.l, m.b, nullptr, &m.x, nullptr, &m.y, &m.e, &m.common))
+  if (!cholmod_solve2(CHOLMOD_A, m.l, m.b, nullptr, &m.x, nullptr, &m.y, &m.e, &m.common))
     throw std::runtime_error("pnm pressure solver: cholmod_solve2 failed");
   const auto* xs = static_cast<const double*>(m.x->x);
   x.assign(xs, xs + n_);

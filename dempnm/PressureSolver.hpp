@@ -7,6 +7,7 @@
 // CHOLMOD workspaces, so a re-solve is two triangular solves. Owns its CHOLMOD state (not copyable).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -20,8 +21,11 @@ public:
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
 
-  // n unknowns; `pairs` lists (i, j), i != j, each at most once. Runs cholmod_analyze.
-  void setPattern(int n, const std::vector<std::pair<int, int>>& pairs);
+  // n unknowns; `pairs` lists (i, j), i != j, each at most once. Runs cholmod_analyze. With
+  // `position` (one point per unknown) the fill-reducing order is the geometric nested dissection
+  // of NestedDissection.hpp, otherwise METIS (both: CHOLMOD's postordering on top).
+  void setPattern(int n, const std::vector<std::pair<int, int>>& pairs,
+                  const std::vector<std::array<double, 3>>& position = {});
   // Matrix A = sum over pairs k of w_k (e_i - e_j)(e_i - e_j)^T + diag(extraDiagonal).
   // Throws std::runtime_error if A is not positive definite.
   void factorize(const std::vector<double>& pairWeight, const std::vector<double>& extraDiagonal);

@@ -2,11 +2,14 @@
 // residual, force balance), invariances, input errors and the hard cases of issue 3.
 #include "dempnm/FlowNetwork.hpp"
 #include "dempnm/GeometryKernels.hpp"
+#include "dempnm/NestedDissection.hpp"
 #include "dempnm/Permeability.hpp"
+#include "dempnm/PressureSolver.hpp"
 #include "tests/pnm/PnmTestPackings.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -19,6 +22,66 @@ using dempnm::computePermeability;
 using dempnm::PnmOptions;
 using pnmtest::diagnostic;
 constexpr double kPi = std::numbers::pi;
+
+// --- pressure solver: geometric nested dissection against METIS --------------------------------
+
+// A 3-D grid Laplacian (n^3 unknowns, random conductances, Dirichlet rows on the z = 0 face).
+struct GridSystem {
+  std::vector<std::array<double, 3>> position;
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<double> weight, diagonal, rhs;
+};
+GridSystem gridSystem(int n) {
+  GridSystem g;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.1, 1.0);
+  auto id = [n](int i, int j, int k) { return (k * n + j) * n + i; };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        g.position.push_back({double(i), double(j), double(k)});
+        g.diagonal.push_back(k == 0 ? 1.0 : 0.0);
+        g.rhs.push_back(u(rng) - 0.5);
+        if (i + 1 < n)
+          g.pairs.emplace_back(id(i, j, k), id(i + 1, j, k));
+        if (j + 1 < n)
+          g.pairs.emplace_back(id(i, j, k), id(i, j + 1, k));
+        if (k + 1 < n)
+          g.pairs.emplace_back(id(i, j, k), id(i, j, k + 1));
+      }
+  for (std::size_t p = 0; p < g.pairs.size(); ++p)
+    g.weight.push_back(u(rng));
+  return g;
+}
+
+TEST(PnmSolver, NestedDissectionIsAPermutationAndMatchesMetis) {
+  const GridSystem g = gridSystem(14);
+  std::vector<int> perm = dempnm::nestedDissectionOrder(g.position, g.pairs);
+  ASSERT_EQ(perm.size(), g.position.size());
+  std::sort(perm.begin(), perm.end());
+  for (std::size_t k = 0; k < perm.size(); ++k)
+    ASSERT_EQ(perm[k], static_cast<int>(k));
+  const int n = static_cast<int>(g.position.size());
+  dempnm::PressureSolver nd, metis;
+  nd.setPattern(n, g.pairs, g.position);
+  metis.setPattern(n, g.pairs);
+  nd.factorize(g.weight, g.diagonal);
+  metis.factorize(g.weight, g.diagonal);
+  std::vector<double> xNd, xMetis;
+  nd.solve(g.rhs, xNd);
+  metis.solve(g.rhs, xMetis);
+  double diff = 0.0, scale = 0.0;
+  for (int i = 0; i < n; ++i) {
+    diff = std::max(diff, std::abs(xNd[i] - xMetis[i]));
+    scale = std::max(scale, std::abs(xMetis[i]));
+  }
+  // Both are direct solves of the same SPD system: agreement to round-off (condition ~1e3).
+  EXPECT_LT(diff, 1e-11 * scale);
+  // Fill (supernodal, padding included): measured ND/METIS = 1.57 on this 14^3 grid (1.31 on the
+  // 8 000-sphere walled pore graph). Bound 1.75: an order without working separators is worse.
+  EXPECT_LT(static_cast<double>(nd.factorNonzeros()), 1.75 * static_cast<double>(metis.factorNonzeros()))
+      << nd.factorNonzeros() << " vs METIS " << metis.factorNonzeros();
+}
 
 // --- kernels against closed forms -------------------------------------------------------------
 
