@@ -32,6 +32,9 @@ struct PermeabilityCommandOptions {
   std::string periodic; // "x,y" or ""
   std::string fluid = "pnm";
   double resolution = 16.0;   // LBM cells per mean diameter
+  std::string conductance = "thompson_fogler"; // PNM throat law (dempnm::conductanceLawNames())
+  std::string boundary = "bouzidi";            // LBM particle boundary law: ladd | bouzidi
+  std::string collision = "trt";               // LBM collision operator: trt | bgk
   double viscosity = 1.8e-5;  // Pa s
   double density = 1.2;       // kg/m^3
   std::filesystem::path json; // empty: print only

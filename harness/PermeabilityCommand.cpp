@@ -1,5 +1,6 @@
 // PermeabilityCommand: `porebench permeability --packing FILE.csv --box x0,y0,z0,x1,y1,z1
-// [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--resolution N] [--json FILE]` (design.md).
+// [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--resolution N] [--json FILE]` (design.md), plus
+// [--conductance NAME] (PNM law) [--boundary ladd|bouzidi] [--collision trt|bgk] (LBM).
 // Reads the packing (dem/PackingIo), poses dem::PermeabilityProblem and hands it to
 // dempnm::computePermeability or lbm::computePermeability; prints and writes the result JSON.
 #include "dem/PackingIo.hpp"
@@ -89,7 +90,9 @@ int permeabilityCommand(const PermeabilityCommandOptions& o) {
   try {
     if (o.fluid == "pnm") {
 #if POREBENCH_HAVE_PNM_PERMEABILITY
-      r = dempnm::computePermeability(problem);
+      dempnm::PnmOptions options;
+      options.conductance = o.conductance;
+      r = dempnm::computePermeability(problem, options);
 #else
       std::cerr
           << "error: --fluid pnm: the pore-network permeability (dempnm/Permeability.cpp) is not part of "
@@ -100,6 +103,8 @@ int permeabilityCommand(const PermeabilityCommandOptions& o) {
 #if POREBENCH_HAVE_LBM_PERMEABILITY
       lbm::LbmOptions options;
       options.resolution = o.resolution;
+      options.boundaryLaw = lbm::boundaryLawFromName(o.boundary);
+      options.collision = lbm::collisionFromName(o.collision);
       options.threads = o.threads;
       r = lbm::computePermeability(problem, options);
 #else

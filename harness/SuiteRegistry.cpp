@@ -12,6 +12,8 @@ const std::map<std::string, SuiteFactory>& suiteRegistry() {
       {"quick", makeQuickSuite},
       {"all", makeAllSuite},
       {"dem", makeDemSuite},
+      {"permeability", makePermeabilitySuite},
+      {"cost", makeCostSuite},
       {"bed", makeBedSuite},
       {"stability", makeStabilitySuite},
       {"periodic-cell", makePeriodicCellSuite},
@@ -20,7 +22,8 @@ const std::map<std::string, SuiteFactory>& suiteRegistry() {
 }
 
 const std::vector<std::string>& quickSuiteParts() {
-  static const std::vector<std::string> parts = {"dem", "periodic-cell", "bed", "stability"};
+  static const std::vector<std::string> parts = {"dem",       "periodic-cell", "bed",
+                                                 "stability", "permeability",  "cost"};
   return parts;
 }
 

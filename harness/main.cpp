@@ -54,6 +54,12 @@ int main(int argc, char** argv) {
   permCmd->add_option("--fluid", perm.fluid, "method")->check(CLI::IsMember({"pnm", "lbm"}));
   permCmd->add_option("--resolution", perm.resolution, "LBM cells per mean sphere diameter")
       ->check(CLI::PositiveNumber);
+  permCmd->add_option("--conductance", perm.conductance,
+                      "PNM throat conductance law (thompson_fogler, chareyre_hydraulic_radius)");
+  permCmd->add_option("--boundary", perm.boundary, "LBM particle boundary law")
+      ->check(CLI::IsMember({"ladd", "bouzidi"}));
+  permCmd->add_option("--collision", perm.collision, "LBM collision operator")
+      ->check(CLI::IsMember({"trt", "bgk"}));
   permCmd->add_option("--viscosity", perm.viscosity, "fluid dynamic viscosity (Pa s)")
       ->check(CLI::PositiveNumber);
   permCmd->add_option("--density", perm.density, "fluid density (kg/m^3)")->check(CLI::PositiveNumber);

@@ -16,4 +16,7 @@ std::unique_ptr<Suite> makeStabilitySuite(); // "stability": hard cases that mus
 
 std::unique_ptr<Suite> makePeriodicCellSuite(); // "periodic-cell": DEM-PNM vs DEM-LBM, paper 3.1 (issue 5)
 
+std::unique_ptr<Suite> makePermeabilitySuite(); // "permeability": SC/FCC/random packings, PNM and LBM (issue 6)
+std::unique_ptr<Suite> makeCostSuite();         // "cost": error vs wall time and memory, Pareto front (issue 6)
+
 } // namespace harness
