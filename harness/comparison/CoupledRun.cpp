@@ -48,6 +48,9 @@ FlowPoint flowPointFor(const CellParameters& cell, double reynolds) {
                           (3.0 * M_PI * reynolds * f.bvkDragF));
   f.superficialSlip = reynolds * f.viscosity / (cell.fluidDensity * cell.diameter);
   f.relaxationTime = f.superficialSlip / (cell.porosity * cell.reducedGravity());
+  const double nu = f.viscosity / f.density;
+  f.fluidTime =
+      std::min(cell.diameter * cell.diameter / nu, cell.diameter * cell.porosity / f.superficialSlip);
   return f;
 }
 

@@ -77,7 +77,10 @@ struct FlowPoint {
   double density = 0.0;         // kg/m^3
   double superficialSlip = 0.0; // nominal U_s, m/s
   double relaxationTime = 0.0;  // U_s / (eps g'): time for g' to reach the interstitial slip, s
-  double bvkDragF = 0.0;        // F_BVK(phi, Re) used
+  // Time for the pore flow to establish: min(d^2/nu, d/U_int) (viscous diffusion over a diameter at
+  // low Re, advection past one diameter at high Re), s.
+  double fluidTime = 0.0;
+  double bvkDragF = 0.0; // F_BVK(phi, Re) used
 };
 FlowPoint flowPointFor(const CellParameters& cell, double reynolds);
 

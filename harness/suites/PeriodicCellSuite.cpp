@@ -55,7 +55,8 @@ struct SuiteParameters {
   std::vector<double> dynamicResolutions;      // extra coupled LBM runs at retessellationRe
   double blockRelaxationTimes = 3.0;           // settle block, in relaxation times tau_p
   double windowRelaxationTimes = 8.0;          // sampling window
-  double sampleRelaxationTimes = 0.5;          // between samples
+  double windowFluidTimes = 1.0;               // window at least this many fluid times
+  double windowSamples = 16.0;                 // samples in the window (also the sample spacing in blocks)
   // DEM-PNM fluid step (exchange interval), in relaxation times; DEM-LBM exchanges every lattice
   // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
   double pnmStepRelaxationTimes = 0.2;
@@ -86,12 +87,15 @@ SuiteParameters parametersFor(bool quick) {
   SuiteParameters p;
   p.reynolds = envList("PERIODIC_CELL_RE", p.reynolds);
   if (!quick) {
+    // Full: the paper's 40 cells per diameter; convergence at 10, 20, 30 (static and coupled).
     p.resolution = 40.0;
     p.staticResolutions = {10, 20, 30, 40};
     p.dynamicResolutions = {10, 20, 30};
-    p.blockRelaxationTimes = 8.0;
-    p.windowRelaxationTimes = 200.0;
-    p.maxSettleBlocks = 20;
+    p.blockRelaxationTimes = 4.0;
+    p.windowRelaxationTimes = 24.0;
+    p.windowFluidTimes = 2.0;
+    p.windowSamples = 64.0;
+    p.maxSettleBlocks = 10;
   }
   return p;
 }
@@ -364,9 +368,11 @@ public:
 private:
   static RunControl controlFor(const SuiteParameters& p, const FlowPoint& flow, int threads) {
     RunControl c;
-    c.blockDuration = p.blockRelaxationTimes * flow.relaxationTime;
-    c.windowDuration = p.windowRelaxationTimes * flow.relaxationTime;
-    c.sampleInterval = p.sampleRelaxationTimes * flow.relaxationTime;
+    // Blocks and window long enough for the particles (tau_p) and for the pore flow (fluidTime).
+    c.blockDuration = std::max(p.blockRelaxationTimes * flow.relaxationTime, 0.5 * flow.fluidTime);
+    c.windowDuration =
+        std::max(p.windowRelaxationTimes * flow.relaxationTime, p.windowFluidTimes * flow.fluidTime);
+    c.sampleInterval = c.windowDuration / p.windowSamples;
     c.maxSettleBlocks = p.maxSettleBlocks;
     c.threads = threads;
     return c;
