@@ -7,10 +7,9 @@
 // the flops). The pore graph is a Delaunay dual embedded in space, so cutting it by planes gives
 // separators as small as METIS's multilevel ones at a fraction of the cost (O(N log N)).
 //
-// Recursion on a vertex set S: split S at the median coordinate along x, y and z and keep the
-// split with the smallest separator; the separator is a half's boundary (vertices with a
-// neighbour in the other half), the smaller of the two; order half A, half B, then the
-// separator. Sets of at
+// Recursion on a vertex set S: split S at the median coordinate of its longest extent; the
+// separator is a half's boundary (vertices with a neighbour in the other half), the smaller of
+// the two; order half A, half B, then the separator. Sets of at
 // most `leafSize` vertices keep their input order. Works for periodic graphs too: the adjacency,
 // not the geometry, decides what is on the boundary, so wrapped edges are cut correctly.
 #pragma once
