@@ -81,17 +81,16 @@ std::vector<MethodSpec> methods(const std::vector<double>& bouzidi, const std::v
 std::vector<Item> planFor(bool quick) {
   std::vector<Item> items;
   if (quick) {
-    items.push_back({latticeCase(Family::SimpleCubic, 0.343), methods({8, 12, 16, 24}, {8, 12, 16, 24})});
+    items.push_back({latticeCase(Family::SimpleCubic, 0.343), methods({12, 16, 24}, {8, 12, 16, 24})});
     items.push_back({randomCase(0.40, 1, 27), methods({}, {6, 8, 12})});
-    items.push_back({periodicCellCase(7.5, 0.5, 20190343), methods({}, {4, 6})});
   } else {
     for (double phi : {0.125, 0.343, 0.45})
-      items.push_back({latticeCase(Family::SimpleCubic, phi),
-                       methods({6, 8, 12, 16, 24, 32, 48}, {6, 8, 12, 16, 24, 32})});
+      items.push_back(
+          {latticeCase(Family::SimpleCubic, phi), methods({12, 16, 24, 32}, {6, 8, 12, 16, 24, 32})});
     items.push_back({latticeCase(Family::FaceCentredCubic, 0.6), methods({8, 12, 16, 24, 32}, {8, 16, 24})});
     for (double eps : {0.36, 0.44})
-      items.push_back({randomCase(eps, 1, 64), methods({}, {6, 8, 12, 16, 24, 32})});
-    items.push_back({periodicCellCase(7.5, 0.5, 20190343), methods({}, {6, 8, 12, 16, 24})});
+      items.push_back({randomCase(eps, 1, 64), methods({}, {6, 8, 12, 16, 24})});
+    items.push_back({periodicCellCase(7.5, 0.5, 20190343), methods({}, {6, 8, 12, 16})});
   }
   return items;
 }
@@ -204,8 +203,9 @@ public:
           "both "
           "cost and error. LBM: TRT, Lambda = 3/16, tau = 1.\n\n";
     if (context.quick)
-      md << "Quick mode: one SC cell, one small random packing and the periodic cell at coarse resolutions; "
-            "the full mode sweeps 6-48 cells per diameter.\n\n";
+      md << "Quick mode: one SC cell and one small random packing at coarse resolutions; the full mode adds "
+            "SC at three solid fractions, an FCC cell, two 64-sphere random packings and the periodic cell's "
+            "403-sphere packing, and sweeps 6-32 cells per diameter.\n\n";
 
     std::vector<std::string> componentNames;
     std::vector<ComponentRow> componentRows;
@@ -389,11 +389,15 @@ private:
           p.series.push_back(s);
       }
       PlotSeries front{"Pareto front", {}, {}, {}, "line"};
+      std::vector<std::pair<double, double>> points; // (cost, error %), drawn in order of cost
       for (const Run& r : runs)
-        if (memory ? r.paretoMemory : r.paretoWall) {
-          front.x.push_back(memory ? r.run.peakRssMb : r.run.wallSeconds);
-          front.y.push_back(std::max(1e-3, 100.0 * r.error));
-        }
+        if (memory ? r.paretoMemory : r.paretoWall)
+          points.emplace_back(memory ? r.run.peakRssMb : r.run.wallSeconds, std::max(1e-3, 100.0 * r.error));
+      std::sort(points.begin(), points.end());
+      for (const auto& [x, y] : points) {
+        front.x.push_back(x);
+        front.y.push_back(y);
+      }
       if (!front.x.empty())
         p.highlight = front;
       if (p.series.empty())

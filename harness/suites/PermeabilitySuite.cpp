@@ -70,14 +70,14 @@ Plan planFor(bool quick) {
     p.fccResolutions = {8, 16};
     p.randomResolutions = {8, 12};
   } else {
-    p.scPhi = {0.027, 0.064, 0.125, 0.216, 0.343, 0.45};
+    p.scPhi = {0.064, 0.125, 0.216, 0.343, 0.45};
     p.fccPhi = {0.3, 0.4, 0.52, 0.56, 0.6, 0.64, 0.7};
     p.randomEps = {0.36, 0.40, 0.44, 0.48};
     p.seeds = {1, 2, 3};
     p.spheres = 64;
     p.latticeResolutions = {8, 12, 16, 24, 32};
-    p.fccResolutions = {8, 12, 16, 24, 32};
-    p.randomResolutions = {8, 12, 16, 24};
+    p.fccResolutions = {8, 12, 16, 24};
+    p.randomResolutions = {8, 12, 16};
     p.laddResolutions = {24};
   }
   return p;
