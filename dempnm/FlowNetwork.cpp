@@ -284,7 +284,10 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
       const Throat& th = tess_.throats[t];
       const bool sealed = std::isinf(invG[t]) || role_[th.pore[0]] == PoreRole::Isolated ||
                           role_[th.pore[1]] == PoreRole::Isolated;
-      const double q = sealed ? 0.0 : fluxForDrop(throatDrop(t), invG[t], bq[t]);
+      // Viscous throats (b = 0): q = g dP, the b -> 0 limit of fluxForDrop without its sqrt.
+      const double q = sealed       ? 0.0
+                       : bq[t] == 0 ? laws_[t].conductance * throatDrop(t)
+                                    : fluxForDrop(throatDrop(t), invG[t], bq[t]);
       flux_[t] = q;
       const int ua = unknown_[th.pore[0]], ub = unknown_[th.pore[1]];
       if (th.pore[0] != th.pore[1]) {
