@@ -50,15 +50,16 @@ int runCommand(const RunCommandOptions& o) {
     return kExitBadInput;
   }
 
+  // Settling and attaching the fluid model come before anything is written: a fluid model that
+  // rejects its configuration (std::invalid_argument naming the key) is bad input, exit code 2.
   const fs::path outDir = o.outDir.empty() ? fs::path("out") / o.scene.stem() : o.outDir;
   const Stopwatch clock;
+  double settleWall = 0.0;
+  std::string fluid;
   try {
-    fs::create_directories(outDir);
-    const double dt = sim->timeStep();
-    double settleWall = 0.0;
     if (scene.settling) {
       const Stopwatch settleClock;
-      const std::size_t n = stepsFor(scene.settling->duration, dt);
+      const std::size_t n = stepsFor(scene.settling->duration, sim->timeStep());
       Progress progress("settling", n);
       for (std::size_t k = 1; k <= n; ++k) {
         sim->step();
@@ -68,8 +69,19 @@ int runCommand(const RunCommandOptions& o) {
       progress.finish();
       settleWall = settleClock.wallSeconds();
     }
-    const std::string fluid = attachFluidModel(scene, *sim);
+    fluid = attachFluidModel(scene, *sim);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << o.scene.string() << ": the fluid model rejects this scene: " << e.what()
+              << "\n";
+    return kExitBadInput;
+  } catch (const dem::InstabilityError& e) {
+    std::cerr << "error: " << o.scene.string() << ": settling went unstable: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
 
+  try {
+    fs::create_directories(outDir);
+    const double dt = sim->timeStep();
     std::unique_ptr<ParticleResultWriter> writer;
     if (scene.output.hdf5) {
       writer = std::make_unique<ParticleResultWriter>(outDir, scene);
@@ -110,6 +122,8 @@ int runCommand(const RunCommandOptions& o) {
                  {"settle_wall_s", settleWall},
                  {"output_samples", writer ? static_cast<double>(writer->samples()) : 0.0}};
     c.effects = sim->activeEffects();
+    if (!fluid.empty())
+      c.effects.push_back("fluid:" + fluid); // the fluid model is an effect too (design.md)
     for (const auto& [name, seconds] : sim->effectWallSeconds())
       c.effect_wall_s[name] = seconds;
     c.wall_s = clock.wallSeconds();

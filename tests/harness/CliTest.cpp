@@ -136,6 +136,22 @@ TEST(Cli, UnknownFluidOptionExitsTwo) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, FluidModelRejectingItsConfigurationExitsTwoAndWritesNothing) {
+  // LBM at Mach ~1 (water-like viscosity at 8 cells per diameter): lbm::LbmFluidModel refuses it,
+  // naming the [lbm] keys to change; that is bad input, not a failed run.
+  const fs::path dir = scratch("lbm_mach");
+  std::string scene = replaced(kScene, "[run]",
+                               "[fluid]\nmodel = \"lbm\"\nviscosity = 1.0e-3\ndensity = 1000.0\n"
+                               "[lbm]\nexpected_speed = 0.01\nresolution = 8\n[run]");
+  scene = replaced(scene, "[domain]\n", "[domain]\nperiodic = [\"x\", \"y\"]\n");
+  std::ofstream(dir / "lbm.toml") << scene;
+  const Result r = porebench("run " + (dir / "lbm.toml").string() + " --out " + (dir / "out").string(), dir);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("[lbm] tau"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, HelpOnEveryCommand) {
   const fs::path dir = scratch("help");
   for (const char* command : {"", "run ", "permeability ", "suite "}) {
