@@ -38,6 +38,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 namespace harness {
 
@@ -353,11 +354,23 @@ private:
 
   static void tables(std::ostringstream& md, const std::vector<PackingResult>& results) {
     // Column labels: every method that ran, in first-seen order.
-    std::vector<std::string> labels;
+    std::vector<MethodSpec> specs;
     for (const PackingResult& pr : results)
       for (const Entry& e : pr.entries)
-        if (std::find(labels.begin(), labels.end(), e.method.label()) == labels.end())
-          labels.push_back(e.method.label());
+        if (std::none_of(specs.begin(), specs.end(),
+                         [&](const MethodSpec& m) { return m.label() == e.method.label(); }))
+          specs.push_back(e.method);
+    // PNM first, then LBM by boundary law and resolution.
+    std::stable_sort(specs.begin(), specs.end(), [](const MethodSpec& a, const MethodSpec& b) {
+      if (a.fluid != b.fluid)
+        return a.fluid == "pnm";
+      if (a.fluid == "pnm")
+        return false;
+      return std::tie(a.boundary, a.resolution) < std::tie(b.boundary, b.resolution);
+    });
+    std::vector<std::string> labels;
+    for (const MethodSpec& m : specs)
+      labels.push_back(m.label());
 
     auto cell = [](const PackingResult& pr, const std::string& label, double reference) -> std::string {
       const Entry* e = pr.find(label);
