@@ -12,6 +12,7 @@
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -76,6 +77,23 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     }
     cells[a] = pk.periodic[a] ? n[a] : n[a] + 2;
     offset[a] = pk.periodic[a] ? 0.5 : -0.5;
+  }
+
+  // Stability up front (physics.md 5.6: Mach <= 0.1, tau in the collision's stable range), as
+  // LbmFluidModel does: the requested Re fixes the superficial speed U_s = Re nu / d (lu), and the
+  // mean interstitial speed U_s / eps (eps from the sphere volumes, clamped like the driving
+  // estimate below) is a lower bound on the peak. An open column may drive slower (its density
+  // drop is capped), so this is the speed asked for, not a bound on the one reached.
+  const Units units(dx, options.tau, problem.viscosity / problem.density, problem.density);
+  {
+    double solid = 0.0;
+    for (double r : pk.radius)
+      solid += 4.0 / 3.0 * M_PI * r * r * r;
+    const double epsNominal = std::clamp(1.0 - solid / pk.box.volume(), 0.05, 1.0);
+    const double usRequested = options.reynolds * units.latticeViscosity() / (dMean / dx);
+    units.checkStability(options.collision, units.velocityToSi(usRequested / epsNominal),
+                         "LbmOptions tau, resolution (--resolution) or reynolds (the driving: "
+                         "U_s = Re nu / d)");
   }
 
   SolverConfig cfg;
@@ -145,7 +163,6 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
         "lbm permeability: no fluid cell left at this resolution; raise --resolution");
 
   // Driving from a Carman-Kozeny estimate k ~ eps^3 d^2 / (180 (1 - eps)^2).
-  const Units units(dx, options.tau, problem.viscosity / problem.density, problem.density);
   const double nu = units.latticeViscosity();
   const double dLu = dMean / dx;
   const double epsC = std::clamp(porosity, 0.05, 0.999);

@@ -38,7 +38,8 @@ struct LbmOptions {
   int threads = 0;           // OpenMP threads, 0 = the OpenMP default
 };
 
-// Throws std::invalid_argument naming the option and the allowed range on bad input, and
+// Throws std::invalid_argument naming the option and the allowed range on bad input (including a
+// tau outside the collision's stable range or a requested Re whose speed exceeds Mach 0.1), and
 // std::runtime_error with step, cell and a suggested fix if the run diverges or does not converge.
 dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& problem,
                                             const LbmOptions& options);

@@ -1,7 +1,8 @@
 // Moving particles and hard cases: a sphere moving through a periodic box at Re ~ 0.1 (drag vs
 // Zick & Homsy 1982, reference/zick_homsy), total momentum of fluid + free particle conserved,
 // Galilean invariance across a periodic boundary, covering/uncovering every step, two touching
-// spheres, tau = 0.505 at Re = 100 in a periodic 7.5 d cell, and the stability checks of Units.
+// spheres, tau = 0.505 at Re = 100 in a periodic 7.5 d cell, and the stability checks of Units and
+// of computePermeability (Mach refused up front).
 #include "lbm/Permeability.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace {
@@ -235,6 +237,50 @@ TEST(LbmHardCases, Tau0505AtRe100BoundedOrDiagnosed) {
     EXPECT_TRUE(std::isfinite(umax));
     EXPECT_LT(umax, 0.3);
   }
+}
+
+dem::PermeabilityProblem smallScCell(double phi, double d) {
+  const double a = 0.5 * d;
+  const double L = a / reference::zick_homsy::radiusOverCell(phi);
+  dem::PermeabilityProblem p;
+  p.packing.box = {{0, 0, 0}, {L, L, L}};
+  p.packing.periodic = {true, true, true};
+  p.packing.centre = {{0.5 * L, 0.5 * L, 0.5 * L}};
+  p.packing.radius = {a};
+  p.axis = 0;
+  p.viscosity = 1e-3;
+  p.density = 1000.0;
+  return p;
+}
+
+TEST(LbmPermeability, RefusesMachAbove01UpFront) {
+  // The stability suite's lbm_mach_rejected_permeability: SC phi = 0.216, 6 cells per side
+  // (4.47 per diameter), tau = 2 (nu = 0.5 lu), Re = 1: U_s = Re nu / d = 0.11 lu, superficial
+  // Mach 0.19 > 0.1 (physics.md 5.6). It must be refused before stepping (std::invalid_argument,
+  // naming Mach and the options to change), not run to maxSteps. The same lattice at Re = 0.01
+  // (Mach 0.002) is not refused: it runs and stops for want of steps (runtime_error).
+  const double phi = 0.216, d = 1e-3;
+  const auto p = smallScCell(phi, d);
+  LbmOptions o;
+  o.tau = 2.0;
+  o.reynolds = 1.0;
+  o.resolution = 6.0 * d / p.packing.box.size().x;
+  o.maxSteps = 20000;
+  try {
+    computePermeability(p, o);
+    FAIL() << "Mach 0.19 accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    std::printf("Mach 0.19: %s\n", m.c_str());
+    EXPECT_NE(m.find("Mach"), std::string::npos);
+    EXPECT_NE(m.find("tau"), std::string::npos);
+    EXPECT_NE(m.find("resolution"), std::string::npos);
+    EXPECT_NE(m.find("reynolds"), std::string::npos);
+  }
+  o.reynolds = 0.01;
+  o.maxSteps = 20;
+  o.checkInterval = 10;
+  EXPECT_THROW(computePermeability(p, o), std::runtime_error);
 }
 
 TEST(LbmUnits, StabilityChecksNameTheKeys) {
