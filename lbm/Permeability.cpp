@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -195,6 +196,7 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     return sum / static_cast<double>(boxCells);
   };
   double uPrev = 0.0, us = 0.0;
+  double lastChange = std::numeric_limits<double>::infinity(); // |dU_s| / |U_s| over the last interval
   bool converged = false;
   long long steps = 0;
   while (steps < options.maxSteps) {
@@ -203,16 +205,19 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     steps += options.checkInterval;
     solver->checkHealth(0.3);
     us = superficial();
-    if (steps > options.checkInterval && std::abs(us - uPrev) <= options.tolerance * std::abs(us)) {
-      converged = true;
-      break;
+    if (steps > options.checkInterval) {
+      lastChange = std::abs(us - uPrev) / std::abs(us);
+      if (std::abs(us - uPrev) <= options.tolerance * std::abs(us)) {
+        converged = true;
+        break;
+      }
     }
     uPrev = us;
   }
   if (!converged) {
     std::ostringstream m;
-    m << "lbm permeability: not converged after " << steps << " steps (relative change of U_s "
-      << std::abs(us - uPrev) / std::abs(us) << " > tolerance " << options.tolerance
+    m << "lbm permeability: not converged after " << steps << " steps (relative change of U_s " << lastChange
+      << " over the last " << options.checkInterval << " steps > tolerance " << options.tolerance
       << "); raise maxSteps, raise tau (faster diffusion per step) or lower the resolution";
     throw std::runtime_error(m.str());
   }

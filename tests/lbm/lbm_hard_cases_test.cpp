@@ -1,8 +1,8 @@
 // Moving particles and hard cases: a sphere moving through a periodic box at Re ~ 0.1 (drag vs
 // Zick & Homsy 1982, reference/zick_homsy), total momentum of fluid + free particle conserved,
 // Galilean invariance across a periodic boundary, covering/uncovering every step, two touching
-// spheres, tau = 0.505 at Re = 100 in a periodic 7.5 d cell, and the stability checks of Units and
-// of computePermeability (Mach refused up front).
+// spheres, tau = 0.505 at Re = 100 in a periodic 7.5 d cell, the stability checks of Units and of
+// computePermeability (Mach refused up front), and its non-convergence message.
 #include "lbm/Permeability.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
@@ -281,6 +281,33 @@ TEST(LbmPermeability, RefusesMachAbove01UpFront) {
   o.maxSteps = 20;
   o.checkInterval = 10;
   EXPECT_THROW(computePermeability(p, o), std::runtime_error);
+}
+
+TEST(LbmPermeability, NonConvergenceReportsTheLastRelativeChange) {
+  // A run stopped at maxSteps must print the relative change of U_s of its last check interval
+  // (the value compared with the tolerance), not 0. 5 checks of 10 steps from rest: U_s still
+  // grows by percents per interval, far above the tolerance 1e-12.
+  const auto p = smallScCell(0.216, 1e-3);
+  LbmOptions o;
+  o.resolution = 8;
+  o.tolerance = 1e-12;
+  o.checkInterval = 10;
+  o.maxSteps = 50;
+  try {
+    computePermeability(p, o);
+    FAIL() << "converged to 1e-12 in 50 steps";
+  } catch (const std::invalid_argument& e) {
+    FAIL() << "refused up front: " << e.what();
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    std::printf("not converged: %s\n", m.c_str());
+    const std::string key = "relative change of U_s ";
+    const std::size_t at = m.find(key);
+    ASSERT_NE(at, std::string::npos);
+    const double change = std::stod(m.substr(at + key.size()));
+    EXPECT_TRUE(std::isfinite(change));
+    EXPECT_GT(change, o.tolerance);
+  }
 }
 
 TEST(LbmUnits, StabilityChecksNameTheKeys) {
