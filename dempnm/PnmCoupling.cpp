@@ -1,12 +1,14 @@
 // PnmCoupling.cpp: the coupled DEM-PNM exchange (design in PnmCoupling.hpp).
 #include "dempnm/PnmCoupling.hpp"
 
+#include "dem/InstabilityError.hpp"
 #include "dempnm/FlowNetwork.hpp"
 #include "reference/rong/rong.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace dempnm {
@@ -26,6 +28,36 @@ Vec3 minimumImage(Vec3 d, const dem::Box& box, const std::array<bool, 3>& period
     if (periodic[k])
       d[k] -= l[k] * std::round(d[k] / l[k]);
   return d;
+}
+
+// A particle centre outside the network box along a non-periodic axis (or a non-finite one) cannot
+// be tessellated: stop the run as an instability, naming the time, exchange, particle, position,
+// box and the likely fix (common.md: a run that goes unstable names the step, particle and fix).
+void checkInsideBox(const dem::ParticleStateView& state, const dem::Box& box,
+                    const std::array<bool, 3>& periodic, long exchange) {
+  for (std::size_t i = 0; i < state.position.size(); ++i) {
+    const Vec3 x = state.position[i];
+    for (int a = 0; a < 3; ++a) {
+      const bool finite = std::isfinite(x[a]);
+      if (finite && (periodic[a] || (x[a] >= box.lo[a] && x[a] <= box.hi[a])))
+        continue;
+      std::ostringstream m;
+      m << "PnmCoupling: at t = " << state.time << " s (fluid exchange step " << exchange << "), particle "
+        << i << " at (" << x.x << ", " << x.y << ", " << x.z << ") m has its centre ";
+      if (!finite)
+        m << "not finite: the DEM state diverged; lower the time step (run.rayleigh_fraction) or the "
+             "fluid forces";
+      else
+        m << (x[a] > box.hi[a] ? "above" : "below") << " the network box along "
+          << "xyz"[a] << " (box [" << box.lo.x << ", " << box.hi.x << "] x [" << box.lo.y << ", " << box.hi.y
+          << "] x [" << box.lo.z << ", " << box.hi.z << "] m), which the pore network cannot tessellate"
+          << (a == 2 && x[a] > box.hi[a]
+                  ? ": the bed is blown out; lower the superficial velocity (the pressure drop or the "
+                    "target force) or enlarge the box (the freeboard above the bed)"
+                  : ": enlarge the box along this axis or bound it with a wall");
+      throw dem::InstabilityError(m.str(), static_cast<std::size_t>(exchange), i);
+    }
+  }
 }
 
 } // namespace
@@ -128,6 +160,7 @@ void PnmCoupling::exchange(const dem::ParticleStateView& state, std::span<Vec3> 
       maxMove2 = std::max(maxMove2, norm2(continuous_[i] - atTess_[i]) / (r * r));
     }
   }
+  checkInsideBox(state, options_.box, options_.periodic, exchanges_);
   const double f2 = options_.retessellationFraction * options_.retessellationFraction;
   if (!network_ || crossed || options_.retessellationFraction == 0.0 || maxMove2 > f2) {
     rebuild(state);

@@ -29,6 +29,9 @@
 //     applied to the force balance instead of the flow rate), so the particle-fluid force balances
 //     the bed's buoyant weight; otherwise dP stays at its initial value.
 // Torques are zero (Eqs. 6-7 give forces only).
+// A particle centre outside the box along a non-periodic axis (a bed blown out of the top) or a
+// non-finite one stops the run with dem::InstabilityError (step() = the fluid exchange index,
+// particle() = the particle) naming the time, position, box and the fix.
 //
 // Ownership: holds its FlowNetwork (rebuilt on re-tessellation). Everything is SI.
 #pragma once

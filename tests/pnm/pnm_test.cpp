@@ -1,9 +1,11 @@
 // Unit tests of the pore network: geometry kernels against closed forms, conservation (pore mass
 // residual, force balance), invariances, input errors and the hard cases of issue 3.
+#include "dem/InstabilityError.hpp"
 #include "dempnm/FlowNetwork.hpp"
 #include "dempnm/GeometryKernels.hpp"
 #include "dempnm/NestedDissection.hpp"
 #include "dempnm/Permeability.hpp"
+#include "dempnm/PnmCoupling.hpp"
 #include "dempnm/PressureSolver.hpp"
 #include "tests/pnm/PnmTestPackings.hpp"
 
@@ -11,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -348,6 +351,43 @@ TEST(PnmInput, ErrorsNameTheProblem) {
   dem::PermeabilityProblem empty;
   empty.packing.box = dem::Box{{0, 0, 0}, {1, 1, 1}};
   EXPECT_THROW(computePermeability(empty), std::invalid_argument);
+}
+
+TEST(PnmCouplingInput, ParticleLeavingTheBoxIsAnInstabilityNamingTimeParticleAndFix) {
+  // A bed blown out of the top of the network's box (stability suite pnm_coupled_particles_leave_top):
+  // the exchange in which a centre is above the non-periodic top face must stop with
+  // dem::InstabilityError naming the time, the exchange step, the particle, its position, the box and
+  // the fix, not std::invalid_argument from the tessellation. The exchange before it must run.
+  const auto p = pnmtest::randomBed(0.44, 60, {true, true, false}, 5);
+  std::vector<dem::Vec3> x = p.packing.centre, v(x.size()), w(x.size());
+  const std::vector<double> r = p.packing.radius;
+  dempnm::PnmCouplingOptions o;
+  o.box = p.packing.box;
+  o.viscosity = 1.8e-5;
+  o.density = 1.2;
+  o.fluidTimeStep = 1e-4;
+  o.initialPressureDrop = 10.0;
+  dempnm::PnmCoupling model(o);
+  std::vector<dem::Vec3> f(x.size()), t(x.size());
+  model.exchange({x, v, w, r, 0.0}, f, t);
+  EXPECT_GT(model.superficialRelativeVelocity(), 0.0);
+  const std::size_t out = 9;
+  x[out].z = o.box.hi.z + 0.3 * r[out];
+  try {
+    model.exchange({x, v, w, r, 1e-4}, f, t);
+    FAIL() << "a centre above the box was accepted";
+  } catch (const dem::InstabilityError& e) {
+    const std::string m = e.what();
+    std::printf("%s\n", m.c_str());
+    EXPECT_EQ(e.particle(), out);
+    EXPECT_EQ(e.step(), 1u);
+    EXPECT_NE(m.find("particle 9"), std::string::npos);
+    EXPECT_NE(m.find("t = 0.0001 s"), std::string::npos);
+    EXPECT_NE(m.find("step 1"), std::string::npos);
+    EXPECT_NE(m.find("blown out"), std::string::npos);
+    EXPECT_NE(m.find("superficial velocity"), std::string::npos);
+    EXPECT_NE(m.find("enlarge the box"), std::string::npos);
+  }
 }
 
 } // namespace
