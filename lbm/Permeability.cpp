@@ -185,15 +185,25 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     solver->initialise([](int, int, int) { return CellState{1.0, {}}; });
   }
 
-  // Superficial velocity along the axis: mean over the box cells, zero in solids.
+  // Superficial velocity along the axis: mean over the box cells, zero in solids, scaled by the mean
+  // fluid density (rho0 = 1). Bouzidi's interpolated bounce-back does not conserve mass: in a
+  // periodic box the fluid mass grows linearly, in proportion to the flow (random packing, 27
+  // spheres, 8 cells/d, Re 0.01: +7e-7 per step, /work/notes/lbm.md), and U_s = j / rho falls with
+  // it, so U_s alone never settles. The mass flux rho U_s is steady, and with mu = rho nu Darcy's
+  // k = mu U_s / G = nu (rho U_s) / G. Ladd conserves mass: rho = 1 to round-off, no change.
   auto superficial = [&]() {
-    double sum = 0.0;
+    double sum = 0.0, mass = 0.0;
+    long long count = 0;
     for (int z = lo[2]; z < lo[2] + n[2]; ++z)
       for (int y = lo[1]; y < lo[1] + n[1]; ++y)
         for (int x = lo[0]; x < lo[0] + n[0]; ++x)
-          if (geo.owner(geo.shape().index(x, y, z)) == Geometry::Fluid)
-            sum += solver->cell(x, y, z).velocity[axis];
-    return sum / static_cast<double>(boxCells);
+          if (geo.owner(geo.shape().index(x, y, z)) == Geometry::Fluid) {
+            const CellState c = solver->cell(x, y, z);
+            sum += c.velocity[axis];
+            mass += c.density;
+            ++count;
+          }
+    return sum / static_cast<double>(boxCells) * (mass / static_cast<double>(count));
   };
   double uPrev = 0.0, us = 0.0;
   double lastChange = std::numeric_limits<double>::infinity(); // |dU_s| / |U_s| over the last interval

@@ -2,7 +2,9 @@
 // Zick & Homsy 1982, reference/zick_homsy), total momentum of fluid + free particle conserved,
 // Galilean invariance across a periodic boundary, covering/uncovering every step, two touching
 // spheres, tau = 0.505 at Re = 100 in a periodic 7.5 d cell, the stability checks of Units and of
-// computePermeability (Mach refused up front), and its non-convergence message.
+// computePermeability (Mach refused up front), its non-convergence message, and Bouzidi reaching the
+// steady state on a random packing (its mass leak).
+#include "dem/PackingGenerator.hpp"
 #include "lbm/Permeability.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
@@ -308,6 +310,44 @@ TEST(LbmPermeability, NonConvergenceReportsTheLastRelativeChange) {
     EXPECT_TRUE(std::isfinite(change));
     EXPECT_GT(change, o.tolerance);
   }
+}
+
+TEST(LbmPermeability, BouzidiReachesSteadyStateOnARandomPacking) {
+  // Bouzidi's interpolated bounce-back leaks mass (the fluid mass of this periodic random packing
+  // grows by ~7e-7 per step at Re 0.01), so U_s = j / rho drifts by ~7e-5 per 100 steps and never
+  // met the 1e-6 tolerance (it ran to maxSteps; Ladd converged in ~900 steps). The steady quantity is
+  // the mass flux rho U_s (mu = rho nu). Random packing eps = 0.40, 27 spheres (overlaps up to 15 % of
+  // R), 8 cells per diameter: Bouzidi must converge within 20 000 steps (~1500 now). Its k is held to
+  // Ladd's on the same lattice within 40 %: measured k/d^2 Bouzidi / Ladd 0.001313 / 0.000999 at 8,
+  // 0.001134 / 0.000941 at 12, 0.001054 / 0.000918 at 16 cells/d: both fall with resolution towards
+  // ~0.0009 and the gap (31, 20, 15 %) closes; 8 cells/d resolves the thin gaps of the overlapping
+  // spheres poorly (notes/lbm.md).
+  const double eps = 0.40, d = 1e-3;
+  const int n = 27;
+  const double side = std::cbrt(n * M_PI * d * d * d / (6.0 * (1.0 - eps)));
+  dem::PermeabilityProblem p;
+  dem::RandomPackingOptions po;
+  po.maxOverlapFraction = 0.15;
+  p.packing =
+      dem::randomPacking({{0, 0, 0}, {side, side, side}}, {true, true, true}, eps, 0.5 * d, 0.0, 1, po);
+  p.axis = 2;
+  p.viscosity = 1e-3;
+  p.density = 1000.0;
+  LbmOptions o;
+  o.resolution = 8;
+  o.maxSteps = 20000;
+  o.boundaryLaw = BoundaryLaw::Ladd;
+  const auto ladd = computePermeability(p, o);
+  o.boundaryLaw = BoundaryLaw::Bouzidi;
+  const auto bouzidi = computePermeability(p, o);
+  double steps = 0.0;
+  for (const auto& [key, value] : bouzidi.diagnostics)
+    if (key == "steps")
+      steps = value;
+  std::printf("random eps 0.40, 8 cells/d: k/d^2 Ladd %.6f, Bouzidi %.6f in %.0f steps\n", ladd.k_over_d2,
+              bouzidi.k_over_d2, steps);
+  EXPECT_LT(steps, 20000.0);
+  EXPECT_NEAR(bouzidi.k_over_d2 / ladd.k_over_d2, 1.0, 0.4);
 }
 
 TEST(LbmUnits, StabilityChecksNameTheKeys) {
