@@ -7,6 +7,7 @@
 // hardest case). Ladd at 16 cells is held to 8 % (staircase radius error ~ 0.5 lu / 8 lu radius,
 // physics.md 5.6). TRT with fixed Lambda gives a permeability independent of tau: held to 0.5 %
 // between tau = 0.8 and 1.6 (the residual is the convergence tolerance and Mach effects).
+#include "ScUnitCell.hpp"
 #include "lbm/Permeability.hpp"
 #include "reference/zick_homsy/zick_homsy.hpp"
 
@@ -22,23 +23,9 @@ struct ScResult {
   double balance;
 };
 
-dem::PermeabilityProblem scCell(double phi, double d) {
-  const double a = 0.5 * d;
-  const double L = a / reference::zick_homsy::radiusOverCell(phi);
-  dem::PermeabilityProblem p;
-  p.packing.box = {{0, 0, 0}, {L, L, L}};
-  p.packing.periodic = {true, true, true};
-  p.packing.centre = {{0.5 * L, 0.5 * L, 0.5 * L}};
-  p.packing.radius = {a};
-  p.axis = 0;
-  p.viscosity = 1e-3;
-  p.density = 1000.0;
-  return p;
-}
-
 ScResult runSc(double phi, const lbm::LbmOptions& o) {
   const double d = 1e-3;
-  const auto p = scCell(phi, d);
+  const auto p = lbmtest::scUnitCell(phi, d);
   const auto r = lbm::computePermeability(p, o);
   const double L = p.packing.box.size().x;
   const double K = L * L * L / (6.0 * M_PI * 0.5 * d * r.permeability_m2);
@@ -124,7 +111,7 @@ TEST(LbmOpenBoundaries, PressureDrivenColumnMatchesPeriodicCell) {
   // the gradient is read between the first and last interior planes.
   const double phi = 0.216, d = 1e-3, a = 0.5 * d;
   const double L = a / reference::zick_homsy::radiusOverCell(phi);
-  auto periodic = scCell(phi, d);
+  auto periodic = lbmtest::scUnitCell(phi, d);
   periodic.axis = 2;
   dem::PermeabilityProblem column = periodic;
   column.packing.box.hi.z = 4 * L;

@@ -4,6 +4,7 @@
 // spheres, tau = 0.505 at Re = 100 in a periodic 7.5 d cell, the stability checks of Units and of
 // computePermeability (Mach refused up front), its non-convergence message, and Bouzidi reaching the
 // steady state on a random packing (its mass leak).
+#include "ScUnitCell.hpp"
 #include "dem/PackingGenerator.hpp"
 #include "lbm/Permeability.hpp"
 #include "lbm/Solver.hpp"
@@ -241,20 +242,6 @@ TEST(LbmHardCases, Tau0505AtRe100BoundedOrDiagnosed) {
   }
 }
 
-dem::PermeabilityProblem smallScCell(double phi, double d) {
-  const double a = 0.5 * d;
-  const double L = a / reference::zick_homsy::radiusOverCell(phi);
-  dem::PermeabilityProblem p;
-  p.packing.box = {{0, 0, 0}, {L, L, L}};
-  p.packing.periodic = {true, true, true};
-  p.packing.centre = {{0.5 * L, 0.5 * L, 0.5 * L}};
-  p.packing.radius = {a};
-  p.axis = 0;
-  p.viscosity = 1e-3;
-  p.density = 1000.0;
-  return p;
-}
-
 TEST(LbmPermeability, RefusesMachAbove01UpFront) {
   // The stability suite's lbm_mach_rejected_permeability: SC phi = 0.216, 6 cells per side
   // (4.47 per diameter), tau = 2 (nu = 0.5 lu), Re = 1: U_s = Re nu / d = 0.11 lu, superficial
@@ -262,7 +249,7 @@ TEST(LbmPermeability, RefusesMachAbove01UpFront) {
   // naming Mach and the options to change), not run to maxSteps. The same lattice at Re = 0.01
   // (Mach 0.002) is not refused: it runs and stops for want of steps (runtime_error).
   const double phi = 0.216, d = 1e-3;
-  const auto p = smallScCell(phi, d);
+  const auto p = lbmtest::scUnitCell(phi, d);
   LbmOptions o;
   o.tau = 2.0;
   o.reynolds = 1.0;
@@ -289,7 +276,7 @@ TEST(LbmPermeability, NonConvergenceReportsTheLastRelativeChange) {
   // A run stopped at maxSteps must print the relative change of U_s of its last check interval
   // (the value compared with the tolerance), not 0. 5 checks of 10 steps from rest: U_s still
   // grows by percents per interval, far above the tolerance 1e-12.
-  const auto p = smallScCell(0.216, 1e-3);
+  const auto p = lbmtest::scUnitCell(0.216, 1e-3);
   LbmOptions o;
   o.resolution = 8;
   o.tolerance = 1e-12;
