@@ -14,11 +14,18 @@
 // BM_LbmKernel/<variant>/<n>/<threads> compares the kernel variants of lbm/StreamCollide.hpp
 // (0 Direct, 1 Split, 2 Fused, 3 SplitPrefetch) for the notes.
 //
+// BM_LbmMovingParticles/<cells per diameter>/<threads>: the lattice of the periodic 7.5 d cell
+// (suite periodic-cell) with its 403 spheres (eps = 0.5, dem::randomPacking) all moving, one full
+// coupled step per iteration (re-map with covering/refilling, Bouzidi bounce-back and momentum
+// exchange, sweep). Counters: MLUPS over all cells, the share of each component, particle_links.
+// It shows what moving particles cost on top of the bare lattice of BM_Lbm.
+//
 // The machine is shared: besides the wall-clock counters (the contract) every benchmark reports
 // *_cpu counters computed from the process CPU time divided by the thread count, the rate the
 // threads reached while they were running. Under heavy load the wall figures mostly measure the
 // scheduler; the cpu figures (copy and lattice alike) stay comparable. Record `uptime` with any
 // figure.
+#include "dem/PackingGenerator.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/StreamCollide.hpp"
 
@@ -147,6 +154,66 @@ BENCHMARK(BM_Lbm)
     ->Args({64, 2})
     ->Args({128, 1})
     ->Args({128, 2})
+    ->MinTime(2.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_LbmMovingParticles(benchmark::State& state) {
+  const double cellsPerDiameter = static_cast<double>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  omp_set_num_threads(threads);
+  const double d = 1.0, side = 7.5 * d;
+  const dem::Packing packing =
+      dem::randomPacking({{0, 0, 0}, {side, side, side}}, {true, true, true}, 0.5, 0.5 * d, 0.0, 20190343);
+  const int n = static_cast<int>(std::lround(side * cellsPerDiameter));
+  const double dx = side / n;
+  lbm::SolverConfig c;
+  c.nx = c.ny = c.nz = n;
+  c.tau = 0.6;
+  c.magic = 0.25;
+  c.boundaryLaw = lbm::BoundaryLaw::Bouzidi;
+  auto solver = lbm::Solver::create(c);
+  solver->geometry().buildWallLinks();
+  solver->setRemapEachStep(true);
+  solver->setBodyForce({0.0, 0.0, 1e-5});
+  solver->initialise([](int, int, int) { return lbm::CellState{1.0, {}}; });
+  std::vector<lbm::LatticeSphere> spheres(packing.size());
+  for (std::size_t p = 0; p < spheres.size(); ++p) {
+    spheres[p].radius = packing.radius[p] / dx;
+    spheres[p].velocity = {0.002 * std::sin(1.0 * p), 0.002 * std::cos(2.0 * p), 0.004 * std::sin(3.0 * p)};
+    spheres[p].angularVelocity = {0.0, 0.001, 0.0};
+  }
+  long t = 0;
+  const auto place = [&] {
+    for (std::size_t p = 0; p < spheres.size(); ++p)
+      for (int a = 0; a < 3; ++a)
+        spheres[p].centre[a] =
+            std::fmod(packing.centre[p][a] / dx - 0.5 + spheres[p].velocity[a] * t + 10.0 * n, n);
+    solver->setParticles(spheres);
+    ++t;
+  };
+  place();
+  solver->mapParticles();
+  solver->step();
+  const auto before = solver->componentSeconds();
+  double seconds = 0.0;
+  for (auto _ : state) {
+    place();
+    const auto t0 = std::chrono::steady_clock::now();
+    solver->step();
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  const auto after = solver->componentSeconds();
+  state.counters["MLUPS"] = double(n) * n * n * double(state.iterations()) / seconds / 1e6;
+  for (std::size_t k = 0; k < after.size(); ++k)
+    state.counters["share_" + after[k].first] = (after[k].second - before[k].second) / seconds;
+  state.counters["particle_links"] = double(solver->geometry().particleLinks().size());
+  state.counters["threads"] = double(threads);
+}
+BENCHMARK(BM_LbmMovingParticles)
+    ->Args({8, 1})
+    ->Args({8, 2})
+    ->Args({16, 1})
     ->MinTime(2.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -4,6 +4,7 @@
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 #include <sstream>
@@ -14,6 +15,8 @@ namespace lbm {
 LbmFluidModel::LbmFluidModel(const LbmFluidConfig& c, std::ostream* log) : config_(c) {
   if (!(c.density > 0.0) || !(c.viscosity > 0.0))
     throw std::invalid_argument("lbm: fluid density and viscosity must be > 0");
+  if (!(c.maxLatticeSpeed > 0.0) || !(c.healthEvery > 0))
+    throw std::invalid_argument("lbm: the health check needs maxLatticeSpeed > 0 and healthEvery > 0");
   if (!(c.diameter > 0.0) || !(c.options.resolution > 2.0))
     throw std::invalid_argument("lbm: particle diameter must be > 0 and " + c.resolutionKey +
                                 " (cells per diameter) > 2");
@@ -35,6 +38,7 @@ LbmFluidModel::LbmFluidModel(const LbmFluidConfig& c, std::ostream* log) : confi
       throw std::invalid_argument(m.str());
     }
     cells[a] = c.periodic[a] ? n : n + 2;
+    cells_[a] = cells[a];
     offset_[a] = c.periodic[a] ? 0.5 : -0.5;
   }
   units_ = std::make_unique<Units>(dx, c.options.tau, c.viscosity / c.density, c.density);
@@ -100,13 +104,39 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
     solver_->mapParticles(); // the initial covering is not a force
   solver_->step();
   ++steps_;
-  if (steps_ % config_.healthEvery == 0)
-    solver_->checkHealth(0.3 / std::sqrt(3.0)); // stop at Mach 0.3, long before NaN
+  if (config_.massCorrectionEvery > 0 && steps_ % config_.massCorrectionEvery == 0) {
+    const double fluidCells = static_cast<double>(solver_->geometry().fluidCellCount());
+    const double deficit = 1.0 - solver_->fluidMass() / fluidCells;
+    solver_->addUniformDensity(deficit);
+    massAdded_ += deficit * fluidCells;
+  }
+  if (steps_ % config_.healthEvery == 0) {
+    try {
+      solver_->checkHealth(config_.maxLatticeSpeed);
+    } catch (const DivergenceError& e) {
+      std::ostringstream m;
+      m << e.what() << " [coupled DEM-LBM, t = " << state.time << " s]";
+      throw DivergenceError(m.str());
+    }
+    maxMachSeen_ = std::max(maxMachSeen_, Units::mach(solver_->maxSpeed()));
+  }
   const auto& f = solver_->particleForce();
   const auto& t = solver_->particleTorque();
+  const bool average = config_.averageForceOverTwoSteps;
+  if (average && previousForce_.size() != n) {
+    previousForce_ = f; // first step: nothing to average with
+    previousTorque_ = t;
+  }
   for (std::size_t p = 0; p < n; ++p) {
-    force[p] = f[p] * units_->forceToSi(1.0);
-    torque[p] = t[p] * units_->torqueToSi(1.0);
+    dem::Vec3 fl = f[p], tl = t[p];
+    if (average) {
+      fl = 0.5 * (f[p] + previousForce_[p]);
+      tl = 0.5 * (t[p] + previousTorque_[p]);
+      previousForce_[p] = f[p];
+      previousTorque_[p] = t[p];
+    }
+    force[p] = fl * units_->forceToSi(1.0);
+    torque[p] = tl * units_->torqueToSi(1.0);
     if (config_.addGradientForce) {
       const double r = state.radius[p];
       force[p] += config_.bodyForce * (4.0 / 3.0 * M_PI * r * r * r);
@@ -125,6 +155,29 @@ dem::Vec3 LbmFluidModel::fluidMomentum() const {
 
 double LbmFluidModel::fluidMass() const {
   return solver_->fluidMass() * config_.density * std::pow(units_->dx(), 3);
+}
+
+} // namespace lbm
+
+namespace lbm {
+
+dem::Vec3 LbmFluidModel::meanFluidVelocity() const {
+  return solver_->fluidMomentum() * (units_->velocityToSi(1.0) / solver_->fluidMass());
+}
+
+std::vector<std::pair<std::string, double>> LbmFluidModel::diagnostics() const {
+  return {{"tau", config_.options.tau},
+          {"cells_per_diameter", config_.diameter / units_->dx()},
+          {"nx", static_cast<double>(cells_[0])},
+          {"ny", static_cast<double>(cells_[1])},
+          {"nz", static_cast<double>(cells_[2])},
+          {"lbm_steps", static_cast<double>(steps_)},
+          {"dt_s", units_->dt()},
+          {"mach_max_sampled", maxMachSeen_},
+          {"particle_links", static_cast<double>(solver_->geometry().particleLinks().size())},
+          {"mean_fluid_density_change",
+           solver_->fluidMass() / static_cast<double>(solver_->geometry().fluidCellCount()) - 1.0},
+          {"mass_added_fraction", massAdded_ / solver_->fluidMass()}};
 }
 
 } // namespace lbm

@@ -12,10 +12,31 @@
 // addGradientForce the mean-gradient share G V_p (absent from the periodic lattice's momentum
 // exchange, physics.md 3.1) is added to each particle so that N F_tot = G V.
 //
+// Force averaging (averageForceOverTwoSteps, on by default): the force and torque handed to the DEM
+// are the mean of the last two LBM steps, as Ladd (1994, J. Fluid Mech. 271:285, Part 1 section 4.2
+// and Part 2) does for moving suspended spheres. A fluid node trapped between two nearly touching
+// spheres (all of its links along one axis bounce back) carries a period-2 momentum mode: the
+// bounce-back reverses its momentum every step and the collision, which conserves momentum,
+// cannot damp it. Its force on the two spheres then alternates every step; with the DEM moving the
+// spheres in between, the moving-wall term feeds the mode in phase and it grows without bound
+// (measured in the periodic 7.5 d_p cell at Re = 0.1 and 8 cells per diameter: |u| of one gap node
+// 0.06 -> 0.30 lu in 500 steps, with the Ladd and with the Bouzidi law). Averaging two consecutive
+// steps removes the period-2 part of the force and breaks the feedback; the steady force is unchanged.
+//
+// Mass correction (massCorrectionEvery > 0): moving boundaries do not conserve fluid mass. A node
+// a sphere covers takes its (front, compressed) density away, the node it uncovers is refilled at
+// the (rear, lower) density of its neighbours, and Bouzidi's interpolated bounce-back is not
+// mass-conserving either; in the periodic 7.5 d_p cell at Re = 1 and 8 cells per diameter the mean
+// fluid density fell by 10 % (Ladd) to 15 % (Bouzidi) in 1700 steps, which lowers the pressure and
+// with it the drag. Every massCorrectionEvery steps the deficit of the mean fluid density from the
+// reference 1 is added back uniformly (delta w_i on every fluid population: momentum unchanged),
+// the usual global correction; the total added is reported (diagnostics, mass_added_fraction).
+//
 // At construction the model logs dx, dt, tau, nu_lu, cells per diameter, Mach and Re of
 // `expectedSpeed`, and throws std::invalid_argument naming the scene keys to change when tau is
 // outside the stable range of the collision or Mach > 0.1. During the run, a health check every
-// healthEvery steps throws DivergenceError (Solver.hpp) naming the step, the cell and the fix.
+// healthEvery steps throws DivergenceError (Solver.hpp) naming the step, the time, the cell and the
+// fix when a fluid node is not finite or faster than maxLatticeSpeed.
 #pragma once
 
 #include "dem/FluidModel.hpp"
@@ -46,6 +67,9 @@ struct LbmFluidConfig {
   bool addGradientForce = true;
   LbmOptions options;   // resolution, collision, boundary law, precision, tau, magic
   int healthEvery = 50; // steps between NaN/Mach checks
+  double maxLatticeSpeed = 0.3 / 1.7320508075688772; // |u| (lu) that stops the run: Mach 0.3
+  bool averageForceOverTwoSteps = true;              // Ladd 1994, see the header comment
+  int massCorrectionEvery = 10;                      // steps; 0 = no mass correction
   // Scene keys named in error messages.
   std::string tauKey = "[lbm] tau";
   std::string resolutionKey = "[lbm] resolution";
@@ -70,13 +94,23 @@ public:
   // Total fluid momentum (kg m/s) and mass (kg) over fluid nodes, SI.
   dem::Vec3 fluidMomentum() const;
   double fluidMass() const;
+  // Mean fluid velocity over the fluid nodes (momentum / mass), m/s.
+  dem::Vec3 meanFluidVelocity() const;
+  // Numbers worth reporting after a run: tau, cells per diameter, lattice size, steps, dt, the
+  // largest fluid speed seen at the health checks (as a Mach number), particle links, the change of the mean
+  // fluid density from 1 and the mass the correction added, as a fraction of the fluid mass.
+  std::vector<std::pair<std::string, double>> diagnostics() const;
 
 private:
   LbmFluidConfig config_;
   std::unique_ptr<Units> units_;
   std::unique_ptr<Solver> solver_;
   double offset_[3] = {0.5, 0.5, 0.5};
+  int cells_[3] = {0, 0, 0};
   long long steps_ = 0;
+  double maxMachSeen_ = 0.0;
+  double massAdded_ = 0.0;                                // lattice units, sum of the corrections
+  std::vector<dem::Vec3> previousForce_, previousTorque_; // lattice units, last step
 };
 
 } // namespace lbm

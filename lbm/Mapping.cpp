@@ -14,7 +14,11 @@ using d3q19::cz;
 using d3q19::Q;
 
 Geometry::Geometry(const GridShape& shape, std::array<bool, 3> periodic)
-    : shape_(shape), periodic_(periodic), owner_(shape.cells, Fluid), staticOwner_(shape.cells, Fluid) {
+    : shape_(shape), periodic_(periodic), owner_(shape.cells, Fluid), staticOwner_(shape.cells, Fluid),
+      wasParticle_(shape.cells, 0) {
+  for (int i = 0; i < Q; ++i)
+    offset_[i] = cx[i] + static_cast<std::ptrdiff_t>(shape.sx) *
+                             (cy[i] + static_cast<std::ptrdiff_t>(shape.ny) * cz[i]);
   if (shape.cells >= Link::noSecond)
     throw std::invalid_argument("lbm: lattice too large (" + std::to_string(shape.cells) +
                                 " cells); reduce --resolution or the box");
@@ -89,15 +93,19 @@ double crossingFraction(const dem::Vec3& p, const dem::Vec3& c, double r) {
 
 void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw law) {
   const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
-  // Release the previous particle cells, remembering who held them.
+  // Release the previous particle cells, remembering who held them (wasParticle_ marks them, so
+  // covered and uncovered cells are found without sorting).
   std::vector<std::uint32_t> oldCells;
   oldCells.swap(particleCells_);
   std::vector<std::int32_t> oldOwner(oldCells.size());
   for (std::size_t k = 0; k < oldCells.size(); ++k) {
     oldOwner[k] = owner_[oldCells[k]];
     owner_[oldCells[k]] = Fluid;
+    wasParticle_[oldCells[k]] = 1;
   }
+  particleCells_.reserve(oldCells.size());
   particleArms_.clear();
+  particleXyz_.clear();
   covered_.clear();
   uncovered_.clear();
 
@@ -134,57 +142,120 @@ void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw 
           owner_[c] = static_cast<std::int32_t>(p);
           particleCells_.push_back(static_cast<std::uint32_t>(c));
           particleArms_.push_back(arm);
+          particleXyz_.push_back({w[0], w[1], w[2]});
         }
   }
 
-  // Covered and uncovered cells. A cell in both lists (held before and after) is neither.
+  // Particle cells in lattice order (a counting sort by row z, y): with the links bucketed by
+  // direction below, the bounce-back then reads each population array in increasing address
+  // order instead of jumping between 19 arrays sphere by sphere (BM_LbmMovingParticles).
   {
-    // Mark old cells in a temporary sorted list; particle counts are small compared to the
-    // lattice, so a sort is cheaper than a lattice-sized marker array.
-    std::vector<std::uint32_t> sortedOld = oldCells;
-    std::sort(sortedOld.begin(), sortedOld.end());
-    for (std::size_t k = 0; k < particleCells_.size(); ++k)
-      if (!std::binary_search(sortedOld.begin(), sortedOld.end(), particleCells_[k]))
-        covered_.push_back({particleCells_[k], owner_[particleCells_[k]], particleArms_[k]});
-    for (std::size_t k = 0; k < oldCells.size(); ++k) {
-      const std::uint32_t c = oldCells[k];
-      if (owner_[c] != Fluid)
-        continue;
-      const std::int32_t p = oldOwner[k];
-      dem::Vec3 arm;
-      if (p >= 0 && static_cast<std::size_t>(p) < spheres.size()) {
-        const int x = static_cast<int>(c % shape_.sx);
-        const int y = static_cast<int>((c / shape_.sx) % shape_.ny);
-        const int z = static_cast<int>(c / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
-        const int v[3] = {x, y, z};
-        for (int a = 0; a < 3; ++a) {
-          double d = v[a] - spheres[p].centre[a];
-          if (periodic_[a])
-            d -= n[a] * std::round(d / n[a]);
-          arm[a] = d;
-        }
-      }
-      uncovered_.push_back({c, p, arm});
+    const std::size_t rows = static_cast<std::size_t>(n[1]) * n[2];
+    std::vector<std::uint32_t> start(rows + 1, 0);
+    const auto row = [&](const std::array<int, 3>& w) {
+      return static_cast<std::size_t>(w[1]) + static_cast<std::size_t>(n[1]) * w[2];
+    };
+    for (const auto& w : particleXyz_)
+      ++start[row(w) + 1];
+    for (std::size_t r = 0; r < rows; ++r)
+      start[r + 1] += start[r];
+    const std::size_t m = particleCells_.size();
+    sortedCells_.resize(m);
+    sortedArms_.resize(m);
+    sortedXyz_.resize(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::uint32_t at = start[row(particleXyz_[k])]++;
+      sortedCells_[at] = particleCells_[k];
+      sortedArms_[at] = particleArms_[k];
+      sortedXyz_[at] = particleXyz_[k];
     }
+    particleCells_.swap(sortedCells_);
+    particleArms_.swap(sortedArms_);
+    particleXyz_.swap(sortedXyz_);
   }
 
-  // Particle links, from the solid side: x_f = x_s - c_i.
-  particleLinks_.clear();
-  for (std::size_t k = 0; k < particleCells_.size(); ++k) {
+  // Covered and uncovered cells. A cell held before and after is neither.
+  for (std::size_t k = 0; k < particleCells_.size(); ++k)
+    if (!wasParticle_[particleCells_[k]])
+      covered_.push_back({particleCells_[k], owner_[particleCells_[k]], particleArms_[k]});
+  for (std::size_t k = 0; k < oldCells.size(); ++k) {
+    const std::uint32_t c = oldCells[k];
+    wasParticle_[c] = 0;
+    if (owner_[c] != Fluid)
+      continue;
+    const std::int32_t p = oldOwner[k];
+    dem::Vec3 arm;
+    if (p >= 0 && static_cast<std::size_t>(p) < spheres.size()) {
+      const int x = static_cast<int>(c % shape_.sx);
+      const int y = static_cast<int>((c / shape_.sx) % shape_.ny);
+      const int z = static_cast<int>(c / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
+      const int v[3] = {x, y, z};
+      for (int a = 0; a < 3; ++a) {
+        double d = v[a] - spheres[p].centre[a];
+        if (periodic_[a])
+          d -= n[a] * std::round(d / n[a]);
+        arm[a] = d;
+      }
+    }
+    uncovered_.push_back({c, p, arm});
+  }
+
+  // Particle links, from the solid side: x_f = x_s - c_i. A cell deeper than sqrt(2) (the longest
+  // lattice vector) inside its sphere has no neighbour outside it, so no link. Away from the box
+  // faces (two cells, for the Bouzidi second node) neighbours are a fixed index offset. Links are
+  // stored grouped by direction, each group in lattice order (two passes: find and count, then
+  // fill), so that the bounce-back reads each population array in increasing address order.
+  const std::size_t m = particleCells_.size();
+  linkMask_.assign(m, 0);
+  std::array<std::size_t, 20> start{};
+  for (std::size_t k = 0; k < m; ++k) {
     const std::uint32_t sc = particleCells_[k];
-    const int x = static_cast<int>(sc % shape_.sx);
-    const int y = static_cast<int>((sc / shape_.sx) % shape_.ny);
-    const int z = static_cast<int>(sc / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
-    const std::int32_t p = owner_[sc];
-    const double r = spheres[p].radius;
+    const double r = spheres[owner_[sc]].radius;
+    const double deep = r - std::sqrt(2.0);
+    if (deep > 0.0 && dem::norm2(particleArms_[k]) < deep * deep)
+      continue;
+    const auto [x, y, z] = particleXyz_[k];
+    const bool far = x >= 2 && x < n[0] - 2 && y >= 2 && y < n[1] - 2 && z >= 2 && z < n[2] - 2;
+    std::uint32_t mask = 0;
     for (int i = 1; i < Q; ++i) {
       const int o = d3q19::opposite(i);
       std::uint32_t f;
-      if (!neighbour(x, y, z, o, f) || owner_[f] != Fluid)
+      if (far)
+        f = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(sc) + offset_[o]);
+      else if (!neighbour(x, y, z, o, f))
         continue;
+      if (owner_[f] == Fluid) {
+        mask |= 1u << i;
+        ++start[i + 1];
+      }
+    }
+    linkMask_[k] = mask | (far ? 1u : 0u); // bit 0: far from the faces
+  }
+  for (int i = 0; i < Q; ++i)
+    start[i + 1] += start[i];
+  particleLinks_.resize(start[Q]);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t mask = linkMask_[k];
+    if (mask <= 1u)
+      continue;
+    const std::uint32_t sc = particleCells_[k];
+    const std::int32_t p = owner_[sc];
+    const double r = spheres[p].radius;
+    const bool far = mask & 1u;
+    const auto [x, y, z] = particleXyz_[k];
+    for (int i = 1; i < Q; ++i) {
+      if (!(mask & (1u << i)))
+        continue;
+      const int o = d3q19::opposite(i);
+      std::uint32_t f;
+      if (far)
+        f = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(sc) + offset_[o]);
+      else
+        neighbour(x, y, z, o, f);
       const dem::Vec3 c{double(cx[i]), double(cy[i]), double(cz[i])};
       const dem::Vec3 pf = particleArms_[k] - c; // fluid node relative to the centre
-      Link l;
+      Link& l = particleLinks_[start[i]++];
+      l = Link{};
       l.fluid = f;
       l.solid = sc;
       l.dir = static_cast<std::uint8_t>(i);
@@ -194,16 +265,21 @@ void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw 
       } else {
         l.q = static_cast<float>(crossingFraction(pf, c, r));
         if (l.q < 0.5f) {
-          const int fx = static_cast<int>(f % shape_.sx);
-          const int fy = static_cast<int>((f / shape_.sx) % shape_.ny);
-          const int fz = static_cast<int>(f / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
           std::uint32_t s2;
-          if (neighbour(fx, fy, fz, o, s2) && (owner_[s2] == Fluid || owner_[s2] == Open))
+          bool exists = true;
+          if (far) {
+            s2 = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(f) + offset_[o]);
+          } else {
+            const int fx = static_cast<int>(f % shape_.sx);
+            const int fy = static_cast<int>((f / shape_.sx) % shape_.ny);
+            const int fz = static_cast<int>(f / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
+            exists = neighbour(fx, fy, fz, o, s2);
+          }
+          if (exists && (owner_[s2] == Fluid || owner_[s2] == Open))
             l.second = s2;
         }
       }
       l.arm = pf + double(l.q) * c;
-      particleLinks_.push_back(l);
     }
   }
 }

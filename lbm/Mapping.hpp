@@ -86,7 +86,14 @@ private:
   std::vector<std::int32_t> owner_;
   std::vector<std::int32_t> staticOwner_;
   std::vector<std::uint32_t> particleCells_;
-  std::vector<dem::Vec3> particleArms_; // per particle cell, node - centre (unwrapped)
+  std::vector<dem::Vec3> particleArms_;         // per particle cell, node - centre (unwrapped)
+  std::vector<std::array<int, 3>> particleXyz_; // per particle cell, its (wrapped) node
+  std::vector<std::uint8_t> wasParticle_;       // lattice-sized scratch: held by a particle before
+  std::array<std::ptrdiff_t, 19> offset_{};     // index offset of the neighbour along c_i
+  std::vector<std::uint32_t> sortedCells_;      // scratch of the row sort
+  std::vector<dem::Vec3> sortedArms_;
+  std::vector<std::array<int, 3>> sortedXyz_;
+  std::vector<std::uint32_t> linkMask_; // scratch: per particle cell, directions with a link
   std::vector<Link> wallLinks_, particleLinks_;
   std::vector<Change> covered_, uncovered_;
 };

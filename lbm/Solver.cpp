@@ -147,6 +147,20 @@ public:
     return {jx, jy, jz};
   }
 
+  void addUniformDensity(double delta) override {
+    const auto& own = geometry_.owners();
+#pragma omp parallel for schedule(static) if (shape_.cells >= parallelCells)
+    for (int z = 0; z < shape_.nz; ++z)
+      for (int y = 0; y < shape_.ny; ++y)
+        for (int x = 0; x < shape_.nx; ++x) {
+          const std::size_t c = shape_.index(x, y, z);
+          if (own[c] != Geometry::Fluid)
+            continue;
+          for (int i = 0; i < Q; ++i)
+            src_.pop(i)[c] += Real_T(w[i] * delta);
+        }
+  }
+
   double maxSpeed() const override {
     double m = 0.0;
     const auto& own = geometry_.owners();

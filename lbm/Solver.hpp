@@ -125,6 +125,9 @@ public:
   // Sums over fluid cells: mass, momentum (physical).
   virtual double fluidMass() const = 0;
   virtual dem::Vec3 fluidMomentum() const = 0;
+  // Adds delta w_i to every population of every fluid node: the density changes by delta, the
+  // momentum and the non-equilibrium parts are untouched (the mass correction of LbmFluidModel).
+  virtual void addUniformDensity(double delta) = 0;
   // Throws DivergenceError if a fluid cell is not finite or |u| exceeds maxSpeed (lu).
   virtual void checkHealth(double maxSpeed) const = 0;
   // Largest |u| over fluid cells.

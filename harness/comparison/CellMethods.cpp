@@ -2,7 +2,6 @@
 #include "harness/comparison/CellMethods.hpp"
 
 #include "dempnm/PnmCoupling.hpp"
-#include "lbm/LbmCoupling.hpp"
 #include "lbm/LbmFluidModel.hpp"
 
 #include <algorithm>
@@ -18,8 +17,11 @@ dem::Box cellBox(const CellParameters& cell) {
   return dem::Box{{0.0, 0.0, 0.0}, {l, l, l}};
 }
 
-// tau from the target lattice slip: nu_lu = U_s,lu N / Re, tau = 3 nu_lu + 1/2, capped at maxTau and
-// floored at 0.505 (lbm::stableTauRange).
+} // namespace
+
+// Lattice slip from the density-variation budget (CellMethods.hpp), then tau from
+// nu_lu = U_s,lu N / Re, tau = 3 nu_lu + 1/2, capped at maxTau and floored at 0.505
+// (lbm::stableTauRange); at the floor or the cap the lattice slip follows from tau instead.
 lbm::LbmFluidConfig lbmConfig(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& s) {
   lbm::LbmFluidConfig c;
   c.box = cellBox(cell);
@@ -34,16 +36,19 @@ lbm::LbmFluidConfig lbmConfig(const CellParameters& cell, const FlowPoint& flow,
   c.options.collision = lbm::Collision::Trt;
   c.options.boundaryLaw = lbm::BoundaryLaw::Bouzidi;
   c.options.precision = lbm::precisionFromName(s.precision);
-  const double nuLu = s.latticeSlip * s.resolution / flow.reynolds;
+  const double dragCoefficient =
+      cell.driveGradient() * cell.diameter / (flow.density * flow.superficialSlip * flow.superficialSlip);
+  const double latticeSlip =
+      std::min(s.maxLatticeSlip, std::sqrt(s.densityVariation / (3.0 * dragCoefficient)));
+  const double nuLu = latticeSlip * s.resolution / flow.reynolds;
   c.options.tau = std::clamp(3.0 * nuLu + 0.5, 0.505, s.maxTau);
   c.options.magic = s.magic;
-  c.tauKey = "LbmSettings::maxTau / latticeSlip (harness/comparison/CellMethods.hpp)";
+  c.tauKey = "LbmSettings::maxTau / densityVariation (harness/comparison/CellMethods.hpp)";
   c.resolutionKey = "SuiteParameters::resolution (harness/suites/PeriodicCellSuite.cpp)";
   c.speedKey = "the Reynolds number";
+  c.averageForceOverTwoSteps = s.averageForceOverTwoSteps;
   return c;
 }
-
-} // namespace
 
 MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const PnmSettings& settings) {
   if (!(settings.fluidTimeStep > 0.0))
@@ -72,28 +77,11 @@ MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const
   };
 }
 
-// DEM-LBM through lbm::LbmCoupling rather than lbm::LbmFluidModel: both run the same solver step,
-// but LbmFluidModel's health check stops at |u| > 0.173 lu (Mach 0.3), which local spikes at moving
-// boundaries tripped within 100-650 steps at every Re of the quick suite (notes/comparison.md);
-// LbmCoupling stops at 0.3 lu and the suite reports the sampled peak Mach instead.
 MethodFactory lbmMethod(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings) {
   const lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
-  lbm::LbmCouplingOptions o;
-  o.box = config.box;
-  o.diameter = config.diameter;
-  o.resolution = config.options.resolution;
-  o.viscosity = config.viscosity;
-  o.density = config.density;
-  o.tau = config.options.tau;
-  o.magic = config.options.magic;
-  o.collision = config.options.collision;
-  o.boundaryLaw = config.options.boundaryLaw;
-  o.precision = config.options.precision;
-  o.bodyForce = config.bodyForce;
-  o.addGradientForce = true;
-  return [o](const dem::Scene&) {
-    auto model = std::make_unique<lbm::LbmCoupling>(o);
-    const lbm::LbmCoupling* raw = model.get();
+  return [config](const dem::Scene&) {
+    auto model = std::make_unique<lbm::LbmFluidModel>(config, &std::cerr);
+    const lbm::LbmFluidModel* raw = model.get();
     CoupledMethod m;
     m.name = "lbm";
     m.model = std::move(model);

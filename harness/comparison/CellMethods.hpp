@@ -1,16 +1,19 @@
 // CellMethods: how the periodic-cell comparison builds its two fluid models, DEM-PNM and DEM-LBM,
-// from the modules' public classes (dempnm::PnmCoupling, lbm::LbmFluidModel — the LBM engineer's class), with
+// from the modules' public classes (dempnm::PnmCoupling, lbm::LbmFluidModel), with
 // the drive of the cell (harness/comparison/CoupledRun.hpp) translated into each model's terms:
 // - PNM: periodic in x and y, inlet (bottom) and outlet (top) at fixed pressures; the pressure
 //   difference starts at G L_z and is relaxed each fluid step so that the particle-fluid force
 //   balances the bed's buoyant weight (the paper's "suitable pressure difference", Fig. 4 style
 //   relaxation with delta = 0.5 applied to the force instead of the flow rate).
-// - LBM: fully periodic, Guo body force G on the fluid, plus G V_p on each particle.
+// - LBM: fully periodic, Guo body force G on the fluid, plus G V_p on each particle; the force
+//   averaged over two LBM steps and the fluid mass corrected every 10 steps (LbmFluidModel.hpp:
+//   without them a node trapped in a near-contact gap diverged at every Re of the quick suite).
 // Each factory returns a CoupledMethod whose meanFluidVelocityZ hook reads the model's mean
 // interstitial fluid velocity (SI).
 #pragma once
 
 #include "harness/comparison/CoupledRun.hpp"
+#include "lbm/LbmFluidModel.hpp"
 
 namespace harness::comparison {
 
@@ -25,16 +28,26 @@ struct PnmSettings {
 };
 
 struct LbmSettings {
-  double resolution = 8.0;   // cells per diameter
-  double latticeSlip = 0.01; // target superficial slip in lattice units (sets tau with the Re)
-  double maxTau = 1.0;       // tau is min(maxTau, from latticeSlip)
+  double resolution = 8.0; // cells per diameter
+  // The lattice speed (and with the Re, tau) comes from a density-variation budget, not from
+  // Mach alone: the pore-scale pressure differences of the cell are ~G d, in lattice units a
+  // density spread 3 G_lu d_lu = 3 C u_lu^2, C = G d / (rho_f U_s^2) the cell's drag coefficient at
+  // the nominal superficial slip U_s, so u_lu = sqrt(densityVariation / (3 C)), at most
+  // maxLatticeSlip. Measured at Re = 1, N = 8: a lattice slip of 0.01 (the first choice) gave
+  // densities 0.87-1.14 and |u| up to 0.25 lu; 0.003 (what 1 % gives) 0.98-1.02 and 0.05 lu.
+  double densityVariation = 0.01;
+  double maxLatticeSlip = 0.03;
+  double maxTau = 1.0; // tau is min(maxTau, from the lattice slip)
   std::string precision = "double";
   // TRT magic parameter: 1/4, the "most stable" choice (physics.md 5.2); with 3/16 the Re = 100 run
   // at 8 cells per diameter (tau = 0.505) diverged within 100 steps (notes/comparison.md).
   double magic = 0.25;
+  bool averageForceOverTwoSteps = true; // lbm::LbmFluidConfig (off only to show why it is on)
 };
 
 MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const PnmSettings& settings);
 MethodFactory lbmMethod(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings);
+// The lbm::LbmFluidModel configuration lbmMethod builds (for tests and diagnostics).
+lbm::LbmFluidConfig lbmConfig(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings);
 
 } // namespace harness::comparison

@@ -53,14 +53,19 @@ struct SuiteParameters {
   double resolution = 8.0;                     // LBM cells per diameter of the coupled runs
   std::vector<double> staticResolutions{6, 8}; // fixed-bed LBM permeability series
   std::vector<double> dynamicResolutions;      // extra coupled LBM runs at retessellationRe
-  double blockRelaxationTimes = 3.0;           // settle block, in relaxation times tau_p
-  double windowRelaxationTimes = 8.0;          // sampling window
-  double windowFluidTimes = 1.0;               // window at least this many fluid times
-  double windowSamples = 16.0;                 // samples in the window (also the sample spacing in blocks)
+  // Settle blocks and the window last at least so many particle relaxation times tau_p and so
+  // many fluid times (FlowPoint::fluidTime). Quick: a few tau_p and a fraction of a fluid time, so
+  // the four Re finish in minutes; the particles then move a small fraction of a diameter relative
+  // to each other and the PDFs sample one structure (stated in the report).
+  double blockRelaxationTimes = 3.0;
+  double blockFluidTimes = 0.1;
+  double windowRelaxationTimes = 6.0;
+  double windowFluidTimes = 0.25;
+  double windowSamples = 16.0; // samples in the window (also the sample spacing in blocks)
   // DEM-PNM fluid step (exchange interval), in relaxation times; DEM-LBM exchanges every lattice
   // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
   double pnmStepRelaxationTimes = 0.2;
-  int maxSettleBlocks = 4;
+  int maxSettleBlocks = 3;
   double retessellationRe = 1.0;
   std::size_t pdfBins = 40;
 };
@@ -92,6 +97,7 @@ SuiteParameters parametersFor(bool quick) {
     p.staticResolutions = {10, 20, 30, 40};
     p.dynamicResolutions = {10, 20, 30};
     p.blockRelaxationTimes = 4.0;
+    p.blockFluidTimes = 0.5;
     p.windowRelaxationTimes = 24.0;
     p.windowFluidTimes = 2.0;
     p.windowSamples = 64.0;
@@ -369,7 +375,8 @@ private:
   static RunControl controlFor(const SuiteParameters& p, const FlowPoint& flow, int threads) {
     RunControl c;
     // Blocks and window long enough for the particles (tau_p) and for the pore flow (fluidTime).
-    c.blockDuration = std::max(p.blockRelaxationTimes * flow.relaxationTime, 0.5 * flow.fluidTime);
+    c.blockDuration =
+        std::max(p.blockRelaxationTimes * flow.relaxationTime, p.blockFluidTimes * flow.fluidTime);
     c.windowDuration =
         std::max(p.windowRelaxationTimes * flow.relaxationTime, p.windowFluidTimes * flow.fluidTime);
     c.sampleInterval = c.windowDuration / p.windowSamples;

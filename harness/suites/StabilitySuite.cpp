@@ -26,7 +26,7 @@
 #include "dempnm/PnmCoupling.hpp"
 #include "harness/Suite.hpp"
 #include "harness/suites/Suites.hpp"
-#include "lbm/LbmCoupling.hpp"
+#include "lbm/LbmFluidModel.hpp"
 #include "lbm/Permeability.hpp"
 #include "lbm/Units.hpp"
 #include "reference/beetstra/beetstra.hpp"
@@ -141,32 +141,35 @@ dem::Scene emptyScene(const dem::Box& box, std::array<bool, 3> periodic) {
 Verdict lbmLowTau(CaseResult& c, lbm::Collision collision, bool quick) {
   // One fixed sphere in a periodic SC cell (phi = 0.216) driven by a body force sized for Re = 100
   // (Re = rho U_s d / mu with U_s = 0.1 m/s, d = 1 cm, so mu = 1.2e-5 Pa s), at tau = 0.505 through the
-  // coupled model (lbm::LbmCoupling, the one the periodic-cell suite uses). The force is sized with
+  // coupled model (lbm::LbmFluidModel, the one the periodic-cell suite uses). The force is sized with
   // the BVK total-force correlation, an estimate only: this case checks stability, not accuracy.
   const double phi = 0.216, d = 0.01, rho = 1.2, us = 0.1, re = 100.0, mu = rho * us * d / re;
   const int cellsPerSide = quick ? 16 : 20;
   const long steps = quick ? 4000 : 15000;
   const double side = dem::latticeCellSize(dem::Lattice::SimpleCubic, d / 2.0, phi);
-  lbm::LbmCouplingOptions o;
+  lbm::LbmFluidConfig o;
   o.box = {{0, 0, 0}, {side, side, side}};
+  o.periodic = {true, true, true};
   o.diameter = d;
-  o.resolution = cellsPerSide * d / side;
+  o.options.resolution = cellsPerSide * d / side;
   o.viscosity = mu;
   o.density = rho;
-  o.tau = 0.505;
-  o.collision = collision;
+  o.expectedSpeed = us / (1.0 - phi);
+  o.options.tau = 0.505;
+  o.options.collision = collision;
+  o.tauKey = "tau (StabilitySuite lbmLowTau)";
   const double forcePerSphere = 3.0 * M_PI * mu * d * us * reference::beetstra::totalForceK(phi, re);
   o.bodyForce = {0.0, 0.0, forcePerSphere / (side * side * side)};
-  c.params = {{"tau", o.tau},
+  c.params = {{"tau", o.options.tau},
               {"reynolds_target", re},
-              {"cells_per_diameter", o.resolution},
+              {"cells_per_diameter", o.options.resolution},
               {"phi", phi},
               {"steps", static_cast<double>(steps)}};
   const std::vector<dem::Vec3> centre{{side / 2, side / 2, side / 2}}, zero{{0, 0, 0}};
   const std::vector<double> radius{d / 2};
   std::vector<dem::Vec3> force(1), torque(1);
   try {
-    lbm::LbmCoupling model(o);
+    lbm::LbmFluidModel model(o, nullptr);
     for (long n = 0; n < steps; ++n)
       model.exchange(dem::ParticleStateView{centre, zero, zero, radius, n * model.fluidTimeStep()}, force,
                      torque);

@@ -5,3 +5,8 @@ target_link_libraries(harness_tests PRIVATE porebench_harness porebench_options 
 target_compile_definitions(harness_tests PRIVATE POREBENCH_EXE="$<TARGET_FILE:porebench>")
 add_dependencies(harness_tests porebench)
 gtest_discover_tests(harness_tests PROPERTIES LABELS unit)
+
+# The coupled periodic cell's stability hard case (LABELS validation: ~1 min on one core).
+add_executable(harness_validation_tests PeriodicCellTest.cpp)
+target_link_libraries(harness_validation_tests PRIVATE porebench_harness porebench_options GTest::gtest_main)
+gtest_discover_tests(harness_validation_tests PROPERTIES LABELS validation)

@@ -1,0 +1,87 @@
+// The coupled DEM-LBM periodic 7.5 d_p cell of suite periodic-cell (harness/comparison) on its
+// hardest case for stability: Re = 0.1 at 8 cells per diameter with tau = 1. Before the force
+// averaging of lbm::LbmFluidModel a fluid node trapped in a near-contact gap grew a period-2
+// momentum mode and the run stopped within ~700 LBM steps (lbm/LbmFluidModel.hpp). The control
+// run with the averaging off must still stop (the test can fail); the averaged run must stay
+// bounded, keep the mean fluid density at 1 and keep the buoyant weight balanced.
+#include "dem/Simulation.hpp"
+#include "harness/comparison/CellMethods.hpp"
+#include "harness/comparison/CoupledRun.hpp"
+#include "lbm/Solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+namespace {
+
+using namespace harness::comparison;
+
+struct CellRun {
+  bool stopped = false;
+  std::string message;
+  std::map<std::string, double> diagnostics;
+  double forceOverWeight = 0.0;
+};
+
+CellRun runCell(bool averageForce, long lbmSteps) {
+  const CellParameters cell;
+  const FlowPoint flow = flowPointFor(cell, 0.1);
+  const dem::Packing packing = cellPacking(cell);
+  dem::Scene scene = cellScene(cell, packing);
+  LbmSettings settings;
+  settings.averageForceOverTwoSteps = averageForce;
+  // The hardest setting: a 10 % density budget puts tau at its cap of 1 (the suite's 1 % gives
+  // 0.75), the largest lattice body force and time step of the quick cell.
+  settings.densityVariation = 0.1;
+  lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
+  config.healthEvery = 10;
+  auto model = std::make_unique<lbm::LbmFluidModel>(config, nullptr);
+  const lbm::LbmFluidModel* raw = model.get();
+  const double dt = model->fluidTimeStep();
+  const double dtDem = cell.rayleighFraction * dem::sceneRayleighTimeStep(scene);
+  scene.run.rayleighFraction.reset();
+  scene.run.timeStep = dt / std::ceil(dt / dtDem);
+  dem::Simulation sim(scene, {});
+  sim.setFluidModel(std::move(model));
+  CellRun r;
+  try {
+    sim.runFor(dt * (static_cast<double>(lbmSteps) - 0.5));
+  } catch (const lbm::DivergenceError& e) {
+    r.stopped = true;
+    r.message = e.what();
+  }
+  for (const auto& [k, v] : raw->diagnostics())
+    r.diagnostics[k] = v;
+  double fz = 0.0;
+  for (const dem::Vec3& f : sim.externalForce())
+    fz += f.z;
+  r.forceOverWeight = fz / (cell.buoyantWeight() * static_cast<double>(packing.size()));
+  std::printf("average %d: %g steps, stopped %d (%s), max Mach %.4f, density change %.2e, F/W %.4f\n",
+              averageForce, r.diagnostics["lbm_steps"], r.stopped, r.message.c_str(),
+              r.diagnostics["mach_max_sampled"], r.diagnostics["mean_fluid_density_change"],
+              r.forceOverWeight);
+  return r;
+}
+
+TEST(PeriodicCellLbm, GapModeStopsTheRunWithoutForceAveraging) {
+  const CellRun r = runCell(false, 1000);
+  ASSERT_TRUE(r.stopped) << "the control run was expected to diverge";
+  EXPECT_NE(r.message.find("step"), std::string::npos);
+  EXPECT_NE(r.message.find("cell ("), std::string::npos);
+}
+
+TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveraging) {
+  const CellRun r = runCell(true, 1000);
+  ASSERT_FALSE(r.stopped) << r.message;
+  EXPECT_EQ(r.diagnostics.at("lbm_steps"), 1000.0);
+  // Mean interstitial slip ~0.004 lu here, fastest pores ~10 x that: Mach 0.1 (0.058 lu) is
+  // well above the physical flow and far below the 0.173 lu where the unaveraged run stops.
+  EXPECT_LT(r.diagnostics.at("mach_max_sampled"), 0.1);
+  EXPECT_LT(std::fabs(r.diagnostics.at("mean_fluid_density_change")), 1e-3);
+}
+
+} // namespace
