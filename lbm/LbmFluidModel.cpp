@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -99,6 +101,12 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
     spheres[p].velocity = state.velocity[p] * toLu;
     spheres[p].angularVelocity = state.angularVelocity[p] * units_->dt();
   }
+  if (steps_ == 0 && config_.developFlowMaxSteps > 0) {
+    std::vector<LatticeSphere> atRest = spheres;
+    for (LatticeSphere& s : atRest)
+      s.velocity = s.angularVelocity = {};
+    developFlow(std::move(atRest), state.time);
+  }
   solver_->setParticles(std::move(spheres));
   if (steps_ == 0)
     solver_->mapParticles(); // the initial covering is not a force
@@ -144,6 +152,40 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
   }
 }
 
+void LbmFluidModel::developFlow(std::vector<LatticeSphere> atRest, double time) {
+  solver_->setParticles(std::move(atRest));
+  solver_->mapParticles();
+  solver_->setRemapEachStep(false);
+  double previous = 0.0;
+  const int every = 50;
+  const dem::Vec3 drive = solver_->bodyForce();
+  const long long ramp = std::max<long long>(1, config_.developFlowRampSteps);
+  for (long long k = 1; k <= config_.developFlowMaxSteps; ++k) {
+    solver_->setBodyForce(drive * std::min(1.0, static_cast<double>(k) / static_cast<double>(ramp)));
+    solver_->step();
+    ++developSteps_;
+    if (k % every != 0)
+      continue;
+    try {
+      solver_->checkHealth(config_.maxLatticeSpeed);
+    } catch (const DivergenceError& e) {
+      std::ostringstream m;
+      m << e.what() << " [developing the flow through the initial packing at rest, t = " << time << " s]";
+      throw DivergenceError(m.str());
+    }
+    const double u = dem::norm(solver_->fluidMomentum()) / solver_->fluidMass();
+    if (std::getenv("LBM_DEVELOP_TRACE"))
+      std::fprintf(stderr, "develop %lld: mean %.5f max %.5f\n", k, u, solver_->maxSpeed());
+    if (k > ramp && std::fabs(u - previous) <= config_.developFlowTolerance * std::fabs(u)) {
+      developConverged_ = true;
+      break;
+    }
+    previous = u;
+  }
+  solver_->setBodyForce(drive);
+  solver_->setRemapEachStep(true);
+}
+
 std::vector<std::pair<std::string, double>> LbmFluidModel::componentWallSeconds() const {
   return solver_->componentSeconds();
 }
@@ -177,7 +219,9 @@ std::vector<std::pair<std::string, double>> LbmFluidModel::diagnostics() const {
           {"particle_links", static_cast<double>(solver_->geometry().particleLinks().size())},
           {"mean_fluid_density_change",
            solver_->fluidMass() / static_cast<double>(solver_->geometry().fluidCellCount()) - 1.0},
-          {"mass_added_fraction", massAdded_ / solver_->fluidMass()}};
+          {"mass_added_fraction", massAdded_ / solver_->fluidMass()},
+          {"develop_flow_steps", static_cast<double>(developSteps_)},
+          {"develop_flow_converged", developConverged_ ? 1.0 : 0.0}};
 }
 
 } // namespace lbm

@@ -32,6 +32,13 @@
 // reference 1 is added back uniformly (delta w_i on every fluid population: momentum unchanged),
 // the usual global correction; the total added is reported (diagnostics, mass_added_fraction).
 //
+// Initial flow (developFlowMaxSteps > 0): before the first coupled step the lattice runs with the
+// particles held at rest at their initial positions (no re-mapping) until the mean fluid speed
+// changes by less than developFlowTolerance (relative) over 50 steps, or developFlowMaxSteps. The
+// coupled run then starts from the developed flow through the initial packing, the state a pore
+// network (no fluid inertia) starts from, instead of an impulsive start from rest, which at
+// tau = 0.505 (Re = 100, 8 cells per diameter) kicked particles into 1.5 m/s collisions.
+//
 // At construction the model logs dx, dt, tau, nu_lu, cells per diameter, Mach and Re of
 // `expectedSpeed`, and throws std::invalid_argument naming the scene keys to change when tau is
 // outside the stable range of the collision or Mach > 0.1. During the run, a health check every
@@ -55,6 +62,7 @@ namespace lbm {
 
 class Solver;
 class Units;
+struct LatticeSphere;
 
 struct LbmFluidConfig {
   dem::Box box;
@@ -69,7 +77,10 @@ struct LbmFluidConfig {
   int healthEvery = 50; // steps between NaN/Mach checks
   double maxLatticeSpeed = 0.3 / 1.7320508075688772; // |u| (lu) that stops the run: Mach 0.3
   bool averageForceOverTwoSteps = true;              // Ladd 1994, see the header comment
-  int massCorrectionEvery = 10;                      // steps; 0 = no mass correction
+  int massCorrectionEvery = 10;
+  long long developFlowMaxSteps = 0;  // steps; 0 = start from fluid at rest
+  double developFlowTolerance = 1e-3; // relative change of the mean fluid speed over 50 steps
+  long long developFlowRampSteps = 1000; // the body force rises linearly over these steps                      // steps; 0 = no mass correction
   // Scene keys named in error messages.
   std::string tauKey = "[lbm] tau";
   std::string resolutionKey = "[lbm] resolution";
@@ -102,6 +113,8 @@ public:
   std::vector<std::pair<std::string, double>> diagnostics() const;
 
 private:
+  void developFlow(std::vector<LatticeSphere> atRest, double time);
+
   LbmFluidConfig config_;
   std::unique_ptr<Units> units_;
   std::unique_ptr<Solver> solver_;
@@ -109,7 +122,9 @@ private:
   int cells_[3] = {0, 0, 0};
   long long steps_ = 0;
   double maxMachSeen_ = 0.0;
-  double massAdded_ = 0.0;                                // lattice units, sum of the corrections
+  double massAdded_ = 0.0; // lattice units, sum of the corrections
+  long long developSteps_ = 0;
+  bool developConverged_ = false;
   std::vector<dem::Vec3> previousForce_, previousTorque_; // lattice units, last step
 };
 

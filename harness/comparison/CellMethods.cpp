@@ -47,6 +47,7 @@ lbm::LbmFluidConfig lbmConfig(const CellParameters& cell, const FlowPoint& flow,
   c.resolutionKey = "SuiteParameters::resolution (harness/suites/PeriodicCellSuite.cpp)";
   c.speedKey = "the Reynolds number";
   c.averageForceOverTwoSteps = s.averageForceOverTwoSteps;
+  c.developFlowMaxSteps = s.developFlowMaxSteps;
   return c;
 }
 

@@ -43,6 +43,9 @@ struct LbmSettings {
   // at 8 cells per diameter (tau = 0.505) diverged within 100 steps (notes/comparison.md).
   double magic = 0.25;
   bool averageForceOverTwoSteps = true; // lbm::LbmFluidConfig (off only to show why it is on)
+  // Develop the flow through the initial packing at rest first (lbm::LbmFluidConfig), at most
+  // this many lattice steps: both methods then start from the steady flow through the packing.
+  long long developFlowMaxSteps = 4000;
 };
 
 MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const PnmSettings& settings);

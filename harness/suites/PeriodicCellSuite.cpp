@@ -66,6 +66,9 @@ struct SuiteParameters {
   // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
   double pnmStepRelaxationTimes = 0.2;
   int maxSettleBlocks = 3;
+  // DEM-LBM: lattice steps at most to develop the flow through the initial packing at rest
+  // before the particles move (lbm::LbmFluidConfig::developFlowMaxSteps).
+  long long lbmDevelopMaxSteps = 1500;
   double retessellationRe = 1.0;
   std::size_t pdfBins = 40;
 };
@@ -102,7 +105,10 @@ SuiteParameters parametersFor(bool quick) {
     p.windowFluidTimes = 2.0;
     p.windowSamples = 64.0;
     p.maxSettleBlocks = 10;
+    p.lbmDevelopMaxSteps = 40000;
   }
+  if (const std::vector<double> n = envList("PERIODIC_CELL_N", {}); !n.empty())
+    p.resolution = n.front();
   return p;
 }
 
@@ -213,7 +219,7 @@ public:
        << "| Re (nominal) | mu (Pa s) | method | steady | settle (s) | window samples | measured Re | "
           "mean F_z / W | std v' | wall (s) | wall / simulated s "
           "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-    std::ostringstream metricsTable;
+    std::ostringstream metricsTable, stops;
     metricsTable << "\n| Re | hellinger (" << p.pdfBins << " bins) | ks | wasserstein1 | force_rel_error | "
                  << "permeability_rel_error |\n|---|---|---|---|---|---|\n";
     for (double re : partEnabled("coupled") ? p.reynolds : std::vector<double>{}) {
@@ -222,27 +228,56 @@ public:
       std::cerr << fmt::format(
           "periodic-cell: Re = {:g}: mu = {:.4g} Pa s, U_s = {:.4g} m/s, tau_p = {:.3g} s\n", re,
           flow.viscosity, flow.superficialSlip, flow.relaxationTime);
-      RunResult pnm, lbm;
-      try {
-        LbmSettings ls;
-        ls.resolution = p.resolution;
-        PnmSettings ps;
-        ps.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
-        std::cerr << "  DEM-PNM ...\n";
-        pnm = runCoupled(scene, cell, flow, pnmMethod(cell, flow, ps), control);
-        std::cerr << "  DEM-LBM ...\n";
-        lbm = runCoupled(scene, cell, flow, lbmMethod(cell, flow, ls), control);
-      } catch (const std::exception& e) {
-        CaseResult failed;
-        failed.name = "Re=" + reLabel(re) + " error";
-        failed.method = "harness";
-        failed.pass = false;
-        failed.params["re"] = re;
-        out.cases.push_back(failed);
-        md << "\n**Re = " << re << " stopped with an error:** `" << e.what() << "`\n\n";
-        std::cerr << "periodic-cell: Re = " << re << ": " << e.what() << "\n";
+      // Each method runs on its own: a method that stops (instability, with its diagnostic) is
+      // reported as a failed case and the other method's results are kept.
+      LbmSettings ls;
+      ls.resolution = p.resolution;
+      ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
+      PnmSettings ps;
+      ps.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
+      std::optional<RunResult> pnmRun, lbmRun;
+      for (const std::string method : {"pnm", "lbm"}) {
+        try {
+          std::cerr << "  DEM-" << (method == "pnm" ? "PNM" : "LBM") << " ...\n";
+          const MethodFactory factory =
+              method == "pnm" ? pnmMethod(cell, flow, ps) : lbmMethod(cell, flow, ls);
+          (method == "pnm" ? pnmRun : lbmRun) = runCoupled(scene, cell, flow, factory, control);
+        } catch (const std::exception& e) {
+          CaseResult failed;
+          failed.name = "Re=" + reLabel(re) + " " + method;
+          failed.method = method;
+          failed.pass = false;
+          failed.params = {{"re", re}, {"lbm_cells_per_diameter", p.resolution}};
+          failed.metrics["stopped"] = 1.0;
+          out.cases.push_back(failed);
+          stops << "\n**Re = " << re << ", DEM-" << (method == "pnm" ? "PNM" : "LBM")
+                << " stopped:** `" << e.what() << "`\n";
+          std::cerr << "periodic-cell: Re = " << re << ", " << method << ": " << e.what() << "\n";
+        }
+      }
+      if (!pnmRun || !lbmRun) {
+        for (const std::optional<RunResult>* r : {&pnmRun, &lbmRun}) {
+          if (!*r)
+            continue;
+          CaseResult c = costCase(**r, "Re=" + reLabel(re) + " " + (*r)->method);
+          c.params = {{"re", re}, {"viscosity_pa_s", flow.viscosity}, {"lbm_cells_per_diameter", p.resolution}};
+          c.metrics["force_to_buoyant_weight"] = (*r)->meanForceZ / cell.buoyantWeight();
+          c.metrics["vprime_std"] = stdev(fluctuation((*r)->vzRelative));
+          out.cases.push_back(c);
+          md << fmt::format("| {:g} | {:.4g} | {} | {} | {:.4g} | {} | {:.4g} | {:.4f} | {:.4g} | {:.1f} | {:.4g} "
+                            "|\n",
+                            re, flow.viscosity, (*r)->method, (*r)->steady ? "yes" : "no", (*r)->settleTime,
+                            (*r)->samples, (*r)->measuredReynolds, (*r)->meanForceZ / cell.buoyantWeight(),
+                            c.metrics["vprime_std"], (*r)->wall_s, (*r)->wall_s / (*r)->simulatedTime);
+          const std::string base = "/periodic_cell/Re_" + reLabel(re) + "/" + (*r)->method;
+          out.datasets.push_back({base + "/vprime", fluctuation((*r)->vzRelative), {}, "1"});
+          out.datasets.push_back({base + "/sample_slip", (*r)->sampleSlip, {}, "m/s"});
+        }
+        metricsTable << fmt::format("| {:g} | - | - | - | - | - |\n", re);
         continue;
       }
+      const RunResult& pnm = *pnmRun;
+      const RunResult& lbm = *lbmRun;
       const Comparison cmp = compare(pnm, lbm, p.pdfBins);
       for (const RunResult* r : {&pnm, &lbm}) {
         CaseResult c = costCase(*r, "Re=" + reLabel(re) + " " + r->method);
@@ -311,7 +346,7 @@ public:
                                 re, p.pdfBins, cmp.hellinger, cmp.ks, cmp.w1);
       out.plots.push_back(makePlot(pdf, context.outDir));
     }
-    md << metricsTable.str();
+    md << stops.str() << metricsTable.str();
 
     if (!reDone.empty()) {
       PlotSpec dist;
@@ -478,6 +513,7 @@ private:
       if (!finest) {
         LbmSettings ls;
         ls.resolution = p.resolution;
+        ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
         finest = runCoupled(scene, cell, flow, lbmMethod(cell, flow, ls), control);
       }
       md << "| cells/d | measured Re | k_app (m^2) | std v' | hellinger vs finest | ks vs finest | wall (s) "
@@ -487,6 +523,7 @@ private:
       for (double n : p.dynamicResolutions) {
         LbmSettings ls;
         ls.resolution = n;
+        ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
         const RunResult r = runCoupled(scene, cell, flow, lbmMethod(cell, flow, ls), control);
         const Comparison cmp = compare(r, *finest, p.pdfBins);
         CaseResult c = costCase(r, fmt::format("lbm resolution N={:g} Re={:g}", n, p.retessellationRe));

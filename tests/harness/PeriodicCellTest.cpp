@@ -37,6 +37,7 @@ CellRun runCell(bool averageForce, long lbmSteps) {
   // The hardest setting: a 10 % density budget puts tau at its cap of 1 (the suite's 1 % gives
   // 0.75), the largest lattice body force and time step of the quick cell.
   settings.densityVariation = 0.1;
+  settings.developFlowMaxSteps = 0; // start from rest: the impulsive start is the harder case
   lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
   config.healthEvery = 10;
   auto model = std::make_unique<lbm::LbmFluidModel>(config, nullptr);
