@@ -315,6 +315,38 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
   };
   double rmax = evaluate();
   newtonIterations_ = 0;
+  chordIterations_ = 0;
+  if (options_.inertial && viscousFactorized_) {
+    // Chord iterations first (Kelley 1995, Iterative Methods for Linear and Nonlinear Equations,
+    // SIAM, section 5.4): the viscous factor just used is the Jacobian without the inertial term,
+    // so p <- p + K_visc^-1 (-R) costs one solve instead of a refactorisation, and converges
+    // linearly at a rate near the inertial share of the throat resistance (~1 % at Re = 1 in the
+    // periodic cell). While each step cuts max |R| at least threefold it goes on; a slower step
+    // (inertia-dominated throats, Re ~ 100) is undone if it did not help and Newton takes over.
+    std::vector<double> negR(nu), delta, saved(np);
+    while (rmax > options_.nonlinearTolerance * std::abs(flowRate_) &&
+           chordIterations_ < options_.maxNonlinearIterations) {
+      for (std::size_t u = 0; u < nu; ++u)
+        negR[u] = -residual[u];
+      solver_.solve(negR, delta);
+      saved = pressure_;
+      for (std::size_t u = 0; u < nu; ++u)
+        pressure_[freeIndex_[u]] += delta[u];
+      const double rnew = evaluate();
+      ++chordIterations_;
+      if (rnew < rmax / 3.0) {
+        rmax = rnew;
+        continue;
+      }
+      if (rnew < rmax) {
+        rmax = rnew;
+      } else {
+        pressure_ = saved;
+        rmax = evaluate();
+      }
+      break;
+    }
+  }
   if (options_.inertial) {
     // Newton on the pore mass balances with the tangent conductances; backtracking on max |R|.
     std::vector<double> w(pairs_.size()), diag(nu), delta, saved(np);
@@ -477,6 +509,7 @@ dem::PermeabilityResult FlowNetwork::result() const {
       {"clamped_pores", static_cast<double>(geom_.clampedPores)},
       {"degenerate_centres", static_cast<double>(geom_.degenerateCentres)},
       {"newton_iterations", static_cast<double>(newtonIterations_)},
+      {"chord_iterations", static_cast<double>(chordIterations_)},
       {"mass_residual_rel", massResidual_},
       {"inlet_outlet_flow_mismatch_rel",
        flowRate_ != 0.0 ? std::abs(flowRate_ - flowRateOut_) / std::abs(flowRate_) : 0.0},

@@ -95,6 +95,7 @@ private:
 
   double pressureDrop_ = 0.0, flowRate_ = 0.0, flowRateOut_ = 0.0, massResidual_ = 0.0;
   int newtonIterations_ = 0;
+  int chordIterations_ = 0;
   std::vector<double> pressure_, flux_;
   std::vector<dem::Vec3> particleForce_;
   std::array<dem::Vec3, 6> wallForce_{};

@@ -78,9 +78,10 @@ struct LbmFluidConfig {
   double maxLatticeSpeed = 0.3 / 1.7320508075688772; // |u| (lu) that stops the run: Mach 0.3
   bool averageForceOverTwoSteps = true;              // Ladd 1994, see the header comment
   int massCorrectionEvery = 10;
-  long long developFlowMaxSteps = 0;  // steps; 0 = start from fluid at rest
-  double developFlowTolerance = 1e-3; // relative change of the mean fluid speed over 50 steps
-  long long developFlowRampSteps = 1000; // the body force rises linearly over these steps                      // steps; 0 = no mass correction
+  long long developFlowMaxSteps = 0;     // steps; 0 = start from fluid at rest
+  double developFlowTolerance = 1e-3;    // relative change of the mean fluid speed over 50 steps
+  long long developFlowRampSteps = 1000; // the body force rises linearly over these steps // steps; 0 = no
+                                         // mass correction
   // Scene keys named in error messages.
   std::string tauKey = "[lbm] tau";
   std::string resolutionKey = "[lbm] resolution";

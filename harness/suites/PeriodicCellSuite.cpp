@@ -250,8 +250,8 @@ public:
           failed.params = {{"re", re}, {"lbm_cells_per_diameter", p.resolution}};
           failed.metrics["stopped"] = 1.0;
           out.cases.push_back(failed);
-          stops << "\n**Re = " << re << ", DEM-" << (method == "pnm" ? "PNM" : "LBM")
-                << " stopped:** `" << e.what() << "`\n";
+          stops << "\n**Re = " << re << ", DEM-" << (method == "pnm" ? "PNM" : "LBM") << " stopped:** `"
+                << e.what() << "`\n";
           std::cerr << "periodic-cell: Re = " << re << ", " << method << ": " << e.what() << "\n";
         }
       }
@@ -260,15 +260,17 @@ public:
           if (!*r)
             continue;
           CaseResult c = costCase(**r, "Re=" + reLabel(re) + " " + (*r)->method);
-          c.params = {{"re", re}, {"viscosity_pa_s", flow.viscosity}, {"lbm_cells_per_diameter", p.resolution}};
+          c.params = {
+              {"re", re}, {"viscosity_pa_s", flow.viscosity}, {"lbm_cells_per_diameter", p.resolution}};
           c.metrics["force_to_buoyant_weight"] = (*r)->meanForceZ / cell.buoyantWeight();
           c.metrics["vprime_std"] = stdev(fluctuation((*r)->vzRelative));
           out.cases.push_back(c);
-          md << fmt::format("| {:g} | {:.4g} | {} | {} | {:.4g} | {} | {:.4g} | {:.4f} | {:.4g} | {:.1f} | {:.4g} "
-                            "|\n",
-                            re, flow.viscosity, (*r)->method, (*r)->steady ? "yes" : "no", (*r)->settleTime,
-                            (*r)->samples, (*r)->measuredReynolds, (*r)->meanForceZ / cell.buoyantWeight(),
-                            c.metrics["vprime_std"], (*r)->wall_s, (*r)->wall_s / (*r)->simulatedTime);
+          md << fmt::format(
+              "| {:g} | {:.4g} | {} | {} | {:.4g} | {} | {:.4g} | {:.4f} | {:.4g} | {:.1f} | {:.4g} "
+              "|\n",
+              re, flow.viscosity, (*r)->method, (*r)->steady ? "yes" : "no", (*r)->settleTime, (*r)->samples,
+              (*r)->measuredReynolds, (*r)->meanForceZ / cell.buoyantWeight(), c.metrics["vprime_std"],
+              (*r)->wall_s, (*r)->wall_s / (*r)->simulatedTime);
           const std::string base = "/periodic_cell/Re_" + reLabel(re) + "/" + (*r)->method;
           out.datasets.push_back({base + "/vprime", fluctuation((*r)->vzRelative), {}, "1"});
           out.datasets.push_back({base + "/sample_slip", (*r)->sampleSlip, {}, "m/s"});

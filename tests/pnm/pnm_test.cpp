@@ -324,6 +324,10 @@ TEST(PnmFluxControl, InertialTermRaisesThePressureDropAndVanishesAtLowRe) {
     EXPECT_GE(fi.pressureDrop, fv.pressureDrop);
     if (u < 1e-3) {
       EXPECT_NEAR(fi.pressureDrop / fv.pressureDrop, 1.0, 1e-3);
+      // Negligible inertia: the chord iterations on the viscous factor converge alone, no
+      // refactorisation (FlowNetwork::solve).
+      EXPECT_GE(diagnostic(fi.result, "chord_iterations"), 1.0);
+      EXPECT_EQ(diagnostic(fi.result, "newton_iterations"), 0.0);
     } else {
       EXPECT_GT(fi.pressureDrop / fv.pressureDrop, 1.01);
     }
