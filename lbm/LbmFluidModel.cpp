@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -174,8 +172,6 @@ void LbmFluidModel::developFlow(std::vector<LatticeSphere> atRest, double time) 
       throw DivergenceError(m.str());
     }
     const double u = dem::norm(solver_->fluidMomentum()) / solver_->fluidMass();
-    if (std::getenv("LBM_DEVELOP_TRACE"))
-      std::fprintf(stderr, "develop %lld: mean %.5f max %.5f\n", k, u, solver_->maxSpeed());
     if (k > ramp && std::fabs(u - previous) <= config_.developFlowTolerance * std::fabs(u)) {
       developConverged_ = true;
       break;
