@@ -82,7 +82,7 @@ std::vector<Item> planFor(bool quick) {
   std::vector<Item> items;
   if (quick) {
     items.push_back({latticeCase(Family::SimpleCubic, 0.343), methods({12, 16, 24}, {8, 12, 16, 24})});
-    items.push_back({randomCase(0.40, 1, 27), methods({}, {6, 8, 12})});
+    items.push_back({randomCase(0.40, 1, 27), methods({}, {8, 12, 16})});
   } else {
     for (double phi : {0.125, 0.343, 0.45})
       items.push_back(

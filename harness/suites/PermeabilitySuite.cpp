@@ -68,8 +68,11 @@ Plan planFor(bool quick) {
     p.seeds = {1};
     p.spheres = 27;
     p.latticeResolutions = {16, 24};
-    p.fccResolutions = {8, 16};
-    p.randomResolutions = {8, 12};
+    // The finest two resolutions must be close enough for the 5 % self-convergence case to be
+    // meaningful: FCC phi = 0.5 moved 12 % from 8 to 16 and 9.5 % from 12 to 24 cells/d, 3 % from
+    // 16 to 24; random (Ladd) 16 % from 8 to 12, 3.4 % from 12 to 16 (measured 2026-12-12).
+    p.fccResolutions = {16, 24};
+    p.randomResolutions = {12, 16};
   } else {
     p.scPhi = {0.064, 0.125, 0.216, 0.343, 0.45};
     p.fccPhi = {0.3, 0.4, 0.52, 0.56, 0.6, 0.64, 0.7};
@@ -274,11 +277,10 @@ private:
               "fit with a spread of order 20 % for random sphere packs [MEM, unverified], plus the "
               "seed scatter of a small periodic box), and LBM self-convergence within {:g} %. ",
               100 * kKozenyCarmanTolerance, 100 * kConvergenceTolerance)
-       << "PNM against the finest LBM, informational. **The LBM of random packings uses Ladd bounce-back**: "
-          "with Bouzidi these runs do not reach the steady state (U_s still changes by more than 1e-4 per "
-          "1000 "
-          "steps after 40 000 steps at 8 cells/d, eps = 0.40; Ladd meets 1e-6 per 100 steps in 900 steps), a "
-          "defect reported to the LBM module.\n"
+       << "PNM against the finest LBM, informational. **The LBM of random packings uses Ladd bounce-back**, "
+          "chosen when the Bouzidi runs did not reach the steady state (Bouzidi's interpolated bounce-back "
+          "leaks mass; lbm::computePermeability now uses the density-weighted flux and converges, test "
+          "LbmPermeability.BouzidiReachesSteadyStateOnARandomPacking, but this plan was not switched).\n"
        << "- LBM resolutions (cells per diameter): SC "
        << fmt::format("{}", fmt::join(plan.latticeResolutions, ", ")) << "; FCC "
        << fmt::format("{}", fmt::join(plan.fccResolutions, ", ")) << "; random "
