@@ -113,66 +113,53 @@ public:
 
   CellState cell(int x, int y, int z) const override { return stateOf(shape_.index(x, y, z)); }
 
+  // Sums and updates over the fluid cells walk the flat cell index (row padding is never fluid).
   double fluidMass() const override {
     double m = 0.0;
     const auto& own = geometry_.owners();
+    const long long n = static_cast<long long>(shape_.cells);
 #pragma omp parallel for reduction(+ : m) schedule(static) if (shape_.cells >= parallelCells)
-    for (int z = 0; z < shape_.nz; ++z)
-      for (int y = 0; y < shape_.ny; ++y)
-        for (int x = 0; x < shape_.nx; ++x) {
-          const std::size_t c = shape_.index(x, y, z);
-          if (own[c] != Geometry::Fluid)
-            continue;
-          for (int i = 0; i < Q; ++i)
-            m += double(src_.pop(i)[c]);
-        }
+    for (long long c = 0; c < n; ++c)
+      if (own[c] == Geometry::Fluid)
+        for (int i = 0; i < Q; ++i)
+          m += double(src_.pop(i)[c]);
     return m;
   }
 
   dem::Vec3 fluidMomentum() const override {
     double jx = 0, jy = 0, jz = 0;
     const auto& own = geometry_.owners();
+    const long long n = static_cast<long long>(shape_.cells);
 #pragma omp parallel for reduction(+ : jx, jy, jz) schedule(static) if (shape_.cells >= parallelCells)
-    for (int z = 0; z < shape_.nz; ++z)
-      for (int y = 0; y < shape_.ny; ++y)
-        for (int x = 0; x < shape_.nx; ++x) {
-          const std::size_t c = shape_.index(x, y, z);
-          if (own[c] != Geometry::Fluid)
-            continue;
-          const CellState s = stateOf(c);
-          jx += s.density * s.velocity.x;
-          jy += s.density * s.velocity.y;
-          jz += s.density * s.velocity.z;
-        }
+    for (long long c = 0; c < n; ++c) {
+      if (own[c] != Geometry::Fluid)
+        continue;
+      const CellState s = stateOf(c);
+      jx += s.density * s.velocity.x;
+      jy += s.density * s.velocity.y;
+      jz += s.density * s.velocity.z;
+    }
     return {jx, jy, jz};
   }
 
   void addUniformDensity(double delta) override {
     const auto& own = geometry_.owners();
+    const long long n = static_cast<long long>(shape_.cells);
 #pragma omp parallel for schedule(static) if (shape_.cells >= parallelCells)
-    for (int z = 0; z < shape_.nz; ++z)
-      for (int y = 0; y < shape_.ny; ++y)
-        for (int x = 0; x < shape_.nx; ++x) {
-          const std::size_t c = shape_.index(x, y, z);
-          if (own[c] != Geometry::Fluid)
-            continue;
-          for (int i = 0; i < Q; ++i)
-            src_.pop(i)[c] += Real_T(w[i] * delta);
-        }
+    for (long long c = 0; c < n; ++c)
+      if (own[c] == Geometry::Fluid)
+        for (int i = 0; i < Q; ++i)
+          src_.pop(i)[c] += Real_T(w[i] * delta);
   }
 
   double maxSpeed() const override {
     double m = 0.0;
     const auto& own = geometry_.owners();
+    const long long n = static_cast<long long>(shape_.cells);
 #pragma omp parallel for reduction(max : m) schedule(static) if (shape_.cells >= parallelCells)
-    for (int z = 0; z < shape_.nz; ++z)
-      for (int y = 0; y < shape_.ny; ++y)
-        for (int x = 0; x < shape_.nx; ++x) {
-          const std::size_t c = shape_.index(x, y, z);
-          if (own[c] != Geometry::Fluid)
-            continue;
-          m = std::max(m, dem::norm(stateOf(c).velocity));
-        }
+    for (long long c = 0; c < n; ++c)
+      if (own[c] == Geometry::Fluid)
+        m = std::max(m, dem::norm(stateOf(c).velocity));
     return m;
   }
 
