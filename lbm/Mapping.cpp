@@ -1,6 +1,8 @@
 // Mapping: see Mapping.hpp.
 #include "lbm/Mapping.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -205,81 +207,101 @@ void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw 
   // faces (two cells, for the Bouzidi second node) neighbours are a fixed index offset. Links are
   // stored grouped by direction, each group in lattice order (two passes: find and count, then
   // fill), so that the bounce-back reads each population array in increasing address order.
+  // The cells are split into one contiguous chunk per thread; each thread counts its links per
+  // direction, the counts give every (thread, direction) its place, and each thread fills its
+  // own: the order, and so the result, depends only on the thread count.
   const std::size_t m = particleCells_.size();
   linkMask_.assign(m, 0);
-  std::array<std::size_t, 20> start{};
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::uint32_t sc = particleCells_[k];
-    const double r = spheres[owner_[sc]].radius;
-    const double deep = r - std::sqrt(2.0);
-    if (deep > 0.0 && dem::norm2(particleArms_[k]) < deep * deep)
-      continue;
-    const auto [x, y, z] = particleXyz_[k];
-    const bool far = x >= 2 && x < n[0] - 2 && y >= 2 && y < n[1] - 2 && z >= 2 && z < n[2] - 2;
-    std::uint32_t mask = 0;
-    for (int i = 1; i < Q; ++i) {
-      const int o = d3q19::opposite(i);
-      std::uint32_t f;
-      if (far)
-        f = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(sc) + offset_[o]);
-      else if (!neighbour(x, y, z, o, f))
+  const int threads = m >= 20000 ? std::max(1, omp_get_max_threads()) : 1;
+  struct alignas(64) Cursor { // one cache line apart: the threads count and fill in parallel
+    std::array<std::size_t, 20> at{};
+  };
+  std::vector<Cursor> cursor(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const std::size_t lo = m * t / threads, hi = m * (t + 1) / threads;
+    std::array<std::size_t, 20>& mine = cursor[t].at;
+    for (std::size_t k = lo; k < hi; ++k) {
+      const std::uint32_t sc = particleCells_[k];
+      const double deep = spheres[owner_[sc]].radius - std::sqrt(2.0);
+      if (deep > 0.0 && dem::norm2(particleArms_[k]) < deep * deep)
         continue;
-      if (owner_[f] == Fluid) {
-        mask |= 1u << i;
-        ++start[i + 1];
-      }
-    }
-    linkMask_[k] = mask | (far ? 1u : 0u); // bit 0: far from the faces
-  }
-  for (int i = 0; i < Q; ++i)
-    start[i + 1] += start[i];
-  particleLinks_.resize(start[Q]);
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::uint32_t mask = linkMask_[k];
-    if (mask <= 1u)
-      continue;
-    const std::uint32_t sc = particleCells_[k];
-    const std::int32_t p = owner_[sc];
-    const double r = spheres[p].radius;
-    const bool far = mask & 1u;
-    const auto [x, y, z] = particleXyz_[k];
-    for (int i = 1; i < Q; ++i) {
-      if (!(mask & (1u << i)))
-        continue;
-      const int o = d3q19::opposite(i);
-      std::uint32_t f;
-      if (far)
-        f = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(sc) + offset_[o]);
-      else
-        neighbour(x, y, z, o, f);
-      const dem::Vec3 c{double(cx[i]), double(cy[i]), double(cz[i])};
-      const dem::Vec3 pf = particleArms_[k] - c; // fluid node relative to the centre
-      Link& l = particleLinks_[start[i]++];
-      l = Link{};
-      l.fluid = f;
-      l.solid = sc;
-      l.dir = static_cast<std::uint8_t>(i);
-      l.owner = p;
-      if (law == BoundaryLaw::Ladd) {
-        l.q = 0.5f;
-      } else {
-        l.q = static_cast<float>(crossingFraction(pf, c, r));
-        if (l.q < 0.5f) {
-          std::uint32_t s2;
-          bool exists = true;
-          if (far) {
-            s2 = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(f) + offset_[o]);
-          } else {
-            const int fx = static_cast<int>(f % shape_.sx);
-            const int fy = static_cast<int>((f / shape_.sx) % shape_.ny);
-            const int fz = static_cast<int>(f / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
-            exists = neighbour(fx, fy, fz, o, s2);
-          }
-          if (exists && (owner_[s2] == Fluid || owner_[s2] == Open))
-            l.second = s2;
+      const auto [x, y, z] = particleXyz_[k];
+      const bool far = x >= 2 && x < n[0] - 2 && y >= 2 && y < n[1] - 2 && z >= 2 && z < n[2] - 2;
+      std::uint32_t mask = 0;
+      for (int i = 1; i < Q; ++i) {
+        std::uint32_t f;
+        if (far)
+          f = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(sc) + offset_[d3q19::opposite(i)]);
+        else if (!neighbour(x, y, z, d3q19::opposite(i), f))
+          continue;
+        if (owner_[f] == Fluid) {
+          mask |= 1u << i;
+          ++mine[i];
         }
       }
-      l.arm = pf + double(l.q) * c;
+      linkMask_[k] = mask | (far ? 1u : 0u); // bit 0: far from the faces
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      std::size_t at = 0;
+      for (int i = 1; i < Q; ++i)
+        for (int u = 0; u < threads; ++u) {
+          const std::size_t count = cursor[u].at[i];
+          cursor[u].at[i] = at;
+          at += count;
+        }
+      particleLinks_.resize(at);
+    }
+    for (std::size_t k = lo; k < hi; ++k) {
+      const std::uint32_t mask = linkMask_[k];
+      if (mask <= 1u)
+        continue;
+      const std::uint32_t sc = particleCells_[k];
+      const std::int32_t p = owner_[sc];
+      const double r = spheres[p].radius;
+      const bool far = mask & 1u;
+      const auto [x, y, z] = particleXyz_[k];
+      for (int i = 1; i < Q; ++i) {
+        if (!(mask & (1u << i)))
+          continue;
+        const int o = d3q19::opposite(i);
+        std::uint32_t f;
+        if (far)
+          f = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(sc) + offset_[o]);
+        else
+          neighbour(x, y, z, o, f);
+        const dem::Vec3 c{double(cx[i]), double(cy[i]), double(cz[i])};
+        const dem::Vec3 pf = particleArms_[k] - c; // fluid node relative to the centre
+        Link& l = particleLinks_[mine[i]++];
+        l = Link{};
+        l.fluid = f;
+        l.solid = sc;
+        l.dir = static_cast<std::uint8_t>(i);
+        l.owner = p;
+        if (law == BoundaryLaw::Ladd) {
+          l.q = 0.5f;
+        } else {
+          l.q = static_cast<float>(crossingFraction(pf, c, r));
+          if (l.q < 0.5f) {
+            std::uint32_t s2;
+            bool exists = true;
+            if (far) {
+              s2 = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(f) + offset_[o]);
+            } else {
+              const int fx = static_cast<int>(f % shape_.sx);
+              const int fy = static_cast<int>((f / shape_.sx) % shape_.ny);
+              const int fz = static_cast<int>(f / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
+              exists = neighbour(fx, fy, fz, o, s2);
+            }
+            if (exists && (owner_[s2] == Fluid || owner_[s2] == Open))
+              l.second = s2;
+          }
+        }
+        l.arm = pf + double(l.q) * c;
+      }
     }
   }
 }
