@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -208,6 +209,34 @@ TEST(LbmFluidModel, FixedSphereForceBalancesTheBodyForceInSi) {
               m.fluidTimeStep());
   EXPECT_NEAR(f[0].z / (1.0 * cell), 1.0, 0.01);
   EXPECT_NEAR(m.fluidTimeStep(), (1.0 / 6.0) * std::pow(1e-3 / 8, 2) / 1e-6, 1e-12);
+}
+
+TEST(LbmFluidModel, DevelopedFlowStartsTheCoupledRunAtTheSteadyForce) {
+  // developFlowMaxSteps > 0: the first exchange first runs the lattice with the sphere held at
+  // rest until the mean fluid speed settles (relative change < 1e-3 per 50 steps), so the very
+  // first force handed to the DEM is already the steady one, F_MEM + G V_p = G V_cell (1 %, as in
+  // FixedSphereForceBalancesTheBodyForceInSi); without it the first force is that of a fluid at
+  // rest, far from it.
+  auto c = sphereCell(1e-4);
+  c.bodyForce = {0, 0, 1.0};
+  std::vector<dem::Vec3> pos{{0.75e-3, 0.75e-3, 0.75e-3}}, vel(1), omega(1), f(1), t(1);
+  std::vector<double> rad{0.5e-3};
+  const dem::ParticleStateView v{pos, vel, omega, rad, 0.0};
+  const double cell = std::pow(1.5e-3, 3);
+  c.developFlowMaxSteps = 5000;
+  lbm::LbmFluidModel developed(c, nullptr);
+  developed.exchange(v, f, t);
+  EXPECT_NEAR(f[0].z / (1.0 * cell), 1.0, 0.01);
+  std::map<std::string, double> diag;
+  for (const auto& [k, x] : developed.diagnostics())
+    diag[k] = x;
+  EXPECT_EQ(diag.at("develop_flow_converged"), 1.0);
+  EXPECT_GT(diag.at("develop_flow_steps"), 50.0);
+  EXPECT_LT(diag.at("develop_flow_steps"), 5000.0);
+  c.developFlowMaxSteps = 0;
+  lbm::LbmFluidModel fromRest(c, nullptr);
+  fromRest.exchange(v, f, t);
+  EXPECT_LT(f[0].z / (1.0 * cell), 0.5);
 }
 
 } // namespace
