@@ -214,9 +214,11 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
   // Window.
   runBlock(control.windowDuration, [&](const Sample& s) {
     const auto v = sim.velocities();
-    for (const auto& vi : v) {
-      r.vzRelative.push_back(vi.z - s.fluidVz);
-      r.vxFluct.push_back(vi.x - s.meanVx);
+    const auto x = sim.positions();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      r.vzRelative.push_back(v[i].z - s.fluidVz);
+      r.vxFluct.push_back(v[i].x - s.meanVx);
+      r.zPosition.push_back(x[i].z);
     }
     r.sampleTime.push_back(sim.time());
     r.sampleSlip.push_back(s.meanVz - s.fluidVz);

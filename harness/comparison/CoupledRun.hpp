@@ -120,6 +120,7 @@ struct RunResult {
   std::size_t samples = 0;                 // samples in the window
   std::vector<double> vzRelative;          // v_z - <u_f>(t), every particle and sample of the window, m/s
   std::vector<double> vxFluct;             // v_x - <v_x>(t), every particle and sample, m/s
+  std::vector<double> zPosition;           // z of the particle of each vzRelative entry, m
   std::vector<double> sampleTime;          // s
   std::vector<double> sampleSlip;          // <v_z>(t) - <u_f>(t), m/s
   std::vector<double> sampleMeanForce;     // mean particle-fluid force z per particle, N

@@ -173,6 +173,28 @@ double stdev(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size()));
 }
 
+// Spread of v' over the particles of the middle 60 % of the cell height only (the same <v> as
+// the whole sample): the pore network has fixed-pressure faces at z = 0 and L, so this tells a
+// boundary-layer effect from one of the whole bed; the periodic lattice has no such faces.
+double coreSpread(const RunResult& r, double side) {
+  const std::vector<double> all = fluctuation(r.vzRelative);
+  std::vector<double> core;
+  for (std::size_t i = 0; i < all.size() && i < r.zPosition.size(); ++i)
+    if (r.zPosition[i] > 0.2 * side && r.zPosition[i] < 0.8 * side)
+      core.push_back(all[i]);
+  return core.empty() ? 0.0 : stdev(core);
+}
+
+// One row of the coupled-runs table.
+std::string runRow(double re, const FlowPoint& flow, const CellParameters& cell, const RunResult& r,
+                   const CaseResult& c) {
+  return fmt::format(
+      "| {:g} | {:.4g} | {} | {} | {:.4g} | {} | {:.4g} | {:.4f} | {:.4g} | {:.4g} | {:.1f} | {:.4g} |\n", re,
+      flow.viscosity, r.method, r.steady ? "yes" : "no", r.settleTime, r.samples, r.measuredReynolds,
+      r.meanForceZ / cell.buoyantWeight(), c.metrics.at("vprime_std"), c.metrics.at("vprime_std_core"),
+      r.wall_s, r.wall_s / r.simulatedTime);
+}
+
 std::vector<double> centres(const metrics::Histogram& h) {
   std::vector<double> c;
   for (std::size_t i = 0; i + 1 < h.edges.size(); ++i)
@@ -217,8 +239,8 @@ public:
     std::vector<double> reDone, hel, ks, w1, fRel, kRel, costPnm, costLbm, reMeasPnm, reMeasLbm;
     md << "\n### Coupled runs\n\n"
        << "| Re (nominal) | mu (Pa s) | method | steady | settle (s) | window samples | measured Re | "
-          "mean F_z / W | std v' | wall (s) | wall / simulated s "
-          "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "mean F_z / W | std v' | std v' (middle 60 % of z) | wall (s) | wall / simulated s "
+          "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::ostringstream metricsTable, stops;
     metricsTable << "\n| Re | hellinger (" << p.pdfBins << " bins) | ks | wasserstein1 | force_rel_error | "
                  << "permeability_rel_error |\n|---|---|---|---|---|---|\n";
@@ -264,13 +286,9 @@ public:
               {"re", re}, {"viscosity_pa_s", flow.viscosity}, {"lbm_cells_per_diameter", p.resolution}};
           c.metrics["force_to_buoyant_weight"] = (*r)->meanForceZ / cell.buoyantWeight();
           c.metrics["vprime_std"] = stdev(fluctuation((*r)->vzRelative));
+          c.metrics["vprime_std_core"] = coreSpread(**r, cell.side());
           out.cases.push_back(c);
-          md << fmt::format(
-              "| {:g} | {:.4g} | {} | {} | {:.4g} | {} | {:.4g} | {:.4f} | {:.4g} | {:.1f} | {:.4g} "
-              "|\n",
-              re, flow.viscosity, (*r)->method, (*r)->steady ? "yes" : "no", (*r)->settleTime, (*r)->samples,
-              (*r)->measuredReynolds, (*r)->meanForceZ / cell.buoyantWeight(), c.metrics["vprime_std"],
-              (*r)->wall_s, (*r)->wall_s / (*r)->simulatedTime);
+          md << runRow(re, flow, cell, **r, c);
           const std::string base = "/periodic_cell/Re_" + reLabel(re) + "/" + (*r)->method;
           out.datasets.push_back({base + "/vprime", fluctuation((*r)->vzRelative), {}, "1"});
           out.datasets.push_back({base + "/sample_slip", (*r)->sampleSlip, {}, "m/s"});
@@ -293,6 +311,7 @@ public:
                     {"porosity", eps0}};
         c.metrics["force_to_buoyant_weight"] = r->meanForceZ / cell.buoyantWeight();
         c.metrics["vprime_std"] = stdev(fluctuation(r->vzRelative));
+        c.metrics["vprime_std_core"] = coreSpread(*r, cell.side());
         if (r == &pnm) {
           c.metrics["hellinger"] = cmp.hellinger;
           c.metrics["ks"] = cmp.ks;
@@ -304,14 +323,11 @@ public:
               fmt::format("DEM-LBM apparent permeability (m^2), same cell, {:g} cells/d_p", p.resolution)};
         }
         out.cases.push_back(c);
-        md << fmt::format(
-            "| {:g} | {:.4g} | {} | {} | {:.4g} | {} | {:.4g} | {:.4f} | {:.4g} | {:.1f} | {:.4g} |\n", re,
-            flow.viscosity, r->method, r->steady ? "yes" : "no", r->settleTime, r->samples,
-            r->measuredReynolds, r->meanForceZ / cell.buoyantWeight(), c.metrics["vprime_std"], r->wall_s,
-            r->wall_s / r->simulatedTime);
+        md << runRow(re, flow, cell, *r, c);
         const std::string base = "/periodic_cell/Re_" + reLabel(re) + "/" + r->method;
         out.datasets.push_back({base + "/vprime", fluctuation(r->vzRelative), {}, "1"});
         out.datasets.push_back({base + "/vz_relative", r->vzRelative, {}, "m/s"});
+        out.datasets.push_back({base + "/z_position", r->zPosition, {}, "m"});
         out.datasets.push_back({base + "/sample_time", r->sampleTime, {}, "s"});
         out.datasets.push_back({base + "/sample_slip", r->sampleSlip, {}, "m/s"});
         out.datasets.push_back({base + "/sample_mean_force_z", r->sampleMeanForce, {}, "N"});
