@@ -365,6 +365,17 @@ public:
       out.plots.push_back(makePlot(pdf, context.outDir));
     }
     md << stops.str() << metricsTable.str();
+    md << fmt::format(
+        "\nReading the table: `steady = no` means the quasi-steady criterion (block-mean slip within "
+        "5 %, block r.m.s. of v_z within 15 % between consecutive blocks) was not met in {} settle "
+        "blocks; such a run is sampled anyway and its PDF describes the transient after the release "
+        "of the particles, not the quasi-steady state.{} The std v' of the middle 60 % of the cell "
+        "height tells a boundary layer at the pore network's fixed-pressure faces from a whole-bed "
+        "effect. force_rel_error is near zero by construction (both drives hold the buoyant weight); "
+        "permeability_rel_error is the informative mean-flow measure.\n",
+        p.maxSettleBlocks,
+        context.quick ? " Quick mode allows few blocks and short windows so the suite finishes in minutes."
+                      : "");
 
     if (!reDone.empty()) {
       PlotSpec dist;
