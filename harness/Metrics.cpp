@@ -185,4 +185,30 @@ std::vector<double> normalisedFluctuation(std::span<const double> v) {
   return out;
 }
 
+std::optional<Extrapolation> richardson(std::span<const double> n, std::span<const double> f) {
+  if (n.size() != f.size() || n.size() < 3)
+    throw std::invalid_argument("richardson: needs at least 3 resolutions with one value each");
+  const std::size_t m = n.size();
+  const double n1 = n[m - 3], n2 = n[m - 2], n3 = n[m - 1];
+  if (!(n1 > 0.0 && n1 < n2 && n2 < n3))
+    throw std::invalid_argument("richardson: resolutions must be positive and increasing");
+  const double d12 = f[m - 3] - f[m - 2], d23 = f[m - 2] - f[m - 1];
+  if (!(d12 * d23 > 0.0))
+    return std::nullopt;
+  const double target = d12 / d23;
+  const auto mismatch = [&](double p) {
+    return (std::pow(n1, -p) - std::pow(n2, -p)) / (std::pow(n2, -p) - std::pow(n3, -p)) - target;
+  };
+  double lo = 0.3, hi = 4.0;
+  if (mismatch(lo) * mismatch(hi) > 0.0)
+    return std::nullopt;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (mismatch(lo) * mismatch(mid) <= 0.0 ? hi : lo) = mid;
+  }
+  const double p = 0.5 * (lo + hi);
+  const double c = d23 / (std::pow(n2, -p) - std::pow(n3, -p));
+  return Extrapolation{f[m - 1] - c * std::pow(n3, -p), p};
+}
+
 } // namespace harness::metrics

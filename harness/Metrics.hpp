@@ -10,11 +10,13 @@
 // - Wasserstein-1 W1 = integral |F_a(x) - F_b(x)| dx, exact on the empirical CDFs (any sample sizes),
 //   in the units of the samples.
 // - Relative error |value - reference| / |reference|.
+// - Richardson extrapolation of a resolution series to infinite resolution (Roache 1998).
 // All functions are pure; bad input (empty samples, NaN, mismatched bins, zero reference) throws
 // std::invalid_argument naming the function and the problem.
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -54,5 +56,17 @@ double relativeError(double value, double reference);
 // The paper's fluctuating velocity v' = (v - <v>) / <v> (section 3.1), <v> the sample mean.
 // Throws if the mean is 0.
 std::vector<double> normalisedFluctuation(std::span<const double> v);
+
+// Richardson extrapolation of the three finest values of a resolution series, modelled as
+// f(N) = f_inf + C N^-p (Roache 1998, Verification and Validation in Computational Science and
+// Engineering, ch. 5, with non-constant refinement ratios): the observed order p solves
+// (f1 - f2)/(f2 - f3) = (N1^-p - N2^-p)/(N2^-p - N3^-p) (bisection on [0.3, 4]). nullopt when the
+// series is not in the asymptotic range (the two differences change sign, or no p in range fits).
+// `resolution` increasing, the same size as `value`, at least 3.
+struct Extrapolation {
+  double value = 0.0; // f_inf
+  double order = 0.0; // p
+};
+std::optional<Extrapolation> richardson(std::span<const double> resolution, std::span<const double> value);
 
 } // namespace harness::metrics

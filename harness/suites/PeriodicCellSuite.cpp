@@ -50,9 +50,9 @@ using namespace comparison;
 
 struct SuiteParameters {
   std::vector<double> reynolds{0.1, 1.0, 10.0, 100.0};
-  double resolution = 8.0;                     // LBM cells per diameter of the coupled runs
-  std::vector<double> staticResolutions{6, 8}; // fixed-bed LBM permeability series
-  std::vector<double> dynamicResolutions;      // extra coupled LBM runs at retessellationRe
+  double resolution = 8.0;                         // LBM cells per diameter of the coupled runs
+  std::vector<double> staticResolutions{6, 8, 12}; // fixed-bed LBM permeability series
+  std::vector<double> dynamicResolutions;          // extra coupled LBM runs at retessellationRe
   // Settle blocks and the window last at least so many particle relaxation times tau_p and so
   // many fluid times (FlowPoint::fluidTime). Quick: a few tau_p and a fraction of a fluid time, so
   // the four Re finish in minutes; the particles then move a small fraction of a diameter relative
@@ -515,6 +515,35 @@ private:
       if (kPnm > 0.0)
         md << fmt::format(" PNM vs finest LBM: {:.1f} %.", 100.0 * std::fabs(kPnm - last) / last);
       md << "\n";
+      if (const std::optional<metrics::Extrapolation> ex = metrics::richardson(res, kl)) {
+        CaseResult c;
+        c.name = "static k lbm extrapolated";
+        c.method = "lbm";
+        c.metrics["k_over_d2"] = ex->value;
+        c.metrics["observed_order"] = ex->order;
+        const auto at = std::find(res.begin(), res.end(), p.resolution);
+        if (at != res.end()) {
+          const double kCoupled = kl[static_cast<std::size_t>(at - res.begin())];
+          c.metrics["lbm_error_at_coupled_resolution"] = kCoupled / ex->value - 1.0;
+        }
+        if (kPnm > 0.0)
+          c.metrics["pnm_rel_error"] = kPnm / ex->value - 1.0;
+        out.cases.push_back(c);
+        md << fmt::format(
+            "Richardson extrapolation of the three finest (k = k_inf + C N^-p): observed order p = "
+            "{:.2f}, k_inf/d^2 = {:.5g}",
+            ex->order, ex->value);
+        if (c.metrics.count("lbm_error_at_coupled_resolution"))
+          md << fmt::format("; the LBM at the coupled runs' {:g} cells/d is {:+.1f} % off it", p.resolution,
+                            100.0 * c.metrics["lbm_error_at_coupled_resolution"]);
+        if (kPnm > 0.0)
+          md << fmt::format(", the PNM {:+.1f} %", 100.0 * c.metrics["pnm_rel_error"]);
+        md << ". This is how much of a PNM-LBM permeability difference in the coupled runs may be LBM "
+              "discretisation error.\n";
+      } else if (res.size() >= 3) {
+        md << "The three finest LBM values are not in the asymptotic range (their differences change sign or "
+              "the order is outside [0.3, 4]): no extrapolation.\n";
+      }
       PlotSpec conv;
       conv.name = "periodic-cell-lbm-convergence";
       conv.title = "Fixed-bed permeability vs LBM resolution";
