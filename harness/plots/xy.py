@@ -47,9 +47,13 @@ def main(spec_path, png_path):
         h = spec["highlight"]
         x, y = finite(h["x"], h["y"])
         ax.plot(x, y, linestyle="-", marker="*", markersize=11, color="black", label=h["label"])
-    for line in spec.get("lines", []):
+    # Reference lines: distinct colours and dash patterns so that several can be told apart.
+    line_colours = ["dimgrey", "tab:red", "tab:green", "tab:purple", "tab:brown"]
+    line_styles = [":", "--", "-.", (0, (5, 2, 1, 2)), (0, (1, 1))]
+    for k, line in enumerate(spec.get("lines", [])):
         draw = ax.axvline if line["vertical"] else ax.axhline
-        draw(line["value"], color="grey", linestyle=":", linewidth=1.2, label=line["label"] or None)
+        draw(line["value"], color=line_colours[k % len(line_colours)], linestyle=line_styles[k % len(line_styles)],
+             linewidth=1.2, label=line["label"] or None)
     if spec.get("log_x"):
         ax.set_xscale("log")
     if spec.get("log_y"):

@@ -30,6 +30,7 @@
 #include "harness/comparison/CoupledRun.hpp"
 #include "harness/suites/Suites.hpp"
 #include "lbm/Permeability.hpp"
+#include "reference/kozeny_carman/kozeny_carman.hpp"
 
 #include <fmt/format.h>
 
@@ -515,7 +516,9 @@ private:
       if (kPnm > 0.0)
         md << fmt::format(" PNM vs finest LBM: {:.1f} %.", 100.0 * std::fabs(kPnm - last) / last);
       md << "\n";
-      if (const std::optional<metrics::Extrapolation> ex = metrics::richardson(res, kl)) {
+      const std::optional<metrics::Extrapolation> ex =
+          res.size() >= 3 ? metrics::richardson(res, kl) : std::nullopt;
+      if (ex) {
         CaseResult c;
         c.name = "static k lbm extrapolated";
         c.method = "lbm";
@@ -552,8 +555,15 @@ private:
       conv.series = {{"DEM-LBM (TRT, Bouzidi)", res, kl, {}, "linepoints"}};
       if (kPnm > 0.0)
         conv.lines.push_back({kPnm, false, "PNM (Thompson-Fogler)"});
-      conv.caption = "Stokes permeability of the initial packing; the spread over N bounds the LBM "
-                     "discretisation error.";
+      if (ex)
+        conv.lines.push_back({ex->value, false, fmt::format("LBM extrapolated (order {:.2f})", ex->order)});
+      conv.lines.push_back(
+          {reference::kozeny_carman::permeabilityOverD2(dem::porosity(packing)), false, "Kozeny-Carman"});
+      conv.caption = "Stokes permeability of the initial packing against LBM resolution, with the PNM, the "
+                     "Richardson extrapolation of the LBM series (when in the asymptotic range) and "
+                     "Kozeny-Carman at the packing's porosity (reference/kozeny_carman)";
+      the spread over N bounds the LBM "
+                                       "discretisation error.";
       out.plots.push_back(makePlot(conv, context.outDir));
     }
   }
