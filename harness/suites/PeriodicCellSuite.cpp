@@ -561,9 +561,7 @@ private:
           {reference::kozeny_carman::permeabilityOverD2(dem::porosity(packing)), false, "Kozeny-Carman"});
       conv.caption = "Stokes permeability of the initial packing against LBM resolution, with the PNM, the "
                      "Richardson extrapolation of the LBM series (when in the asymptotic range) and "
-                     "Kozeny-Carman at the packing's porosity (reference/kozeny_carman)";
-      the spread over N bounds the LBM "
-                                       "discretisation error.";
+                     "Kozeny-Carman at the packing's porosity (reference/kozeny_carman).";
       out.plots.push_back(makePlot(conv, context.outDir));
     }
   }
