@@ -110,6 +110,8 @@ SuiteParameters parametersFor(bool quick) {
   }
   if (const std::vector<double> n = envList("PERIODIC_CELL_N", {}); !n.empty())
     p.resolution = n.front();
+  if (const std::vector<double> b = envList("PERIODIC_CELL_BLOCKS", {}); !b.empty())
+    p.maxSettleBlocks = static_cast<int>(b.front());
   return p;
 }
 
