@@ -121,7 +121,7 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
       solver_->checkHealth(config_.maxLatticeSpeed);
     } catch (const DivergenceError& e) {
       std::ostringstream m;
-      m << e.what() << " [coupled DEM-LBM, t = " << state.time << " s]";
+      m << e.what() << " [coupled DEM-LBM, t = " << state.time << " s" << resolutionHint() << "]";
       throw DivergenceError(m.str());
     }
     maxMachSeen_ = std::max(maxMachSeen_, Units::mach(solver_->maxSpeed()));
@@ -150,6 +150,20 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
   }
 }
 
+// Flows through packings run locally several times faster than their mean; in the periodic cell
+// the runs were stable with a lattice cell Reynolds number u dx / nu of the expected speed up to
+// 0.27 (Re = 1 at 8 cells per diameter) and diverged from 2.6 (Re = 10) up (README, periodic-cell).
+std::string LbmFluidModel::resolutionHint() const {
+  const double cellReynolds = units_->velocityToLattice(config_.expectedSpeed) / units_->latticeViscosity();
+  if (!(cellReynolds > 1.0))
+    return {};
+  std::ostringstream m;
+  m << "; the expected speed gives a lattice cell Reynolds number u dx/nu = " << cellReynolds
+    << " (> 1: the pore-scale flow is under-resolved, lowering the speed does not change it); raise "
+    << config_.resolutionKey;
+  return m.str();
+}
+
 void LbmFluidModel::developFlow(std::vector<LatticeSphere> atRest, double time) {
   solver_->setParticles(std::move(atRest));
   solver_->mapParticles();
@@ -168,7 +182,8 @@ void LbmFluidModel::developFlow(std::vector<LatticeSphere> atRest, double time) 
       solver_->checkHealth(config_.maxLatticeSpeed);
     } catch (const DivergenceError& e) {
       std::ostringstream m;
-      m << e.what() << " [developing the flow through the initial packing at rest, t = " << time << " s]";
+      m << e.what() << " [developing the flow through the initial packing at rest, t = " << time << " s"
+        << resolutionHint() << "]";
       throw DivergenceError(m.str());
     }
     const double u = dem::norm(solver_->fluidMomentum()) / solver_->fluidMass();

@@ -115,6 +115,7 @@ public:
 
 private:
   void developFlow(std::vector<LatticeSphere> atRest, double time);
+  std::string resolutionHint() const; // for divergence messages: the cell Reynolds number, if > 1
 
   LbmFluidConfig config_;
   std::unique_ptr<Units> units_;

@@ -200,7 +200,8 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
               << " s\n";
     if (b + 1 >= control.minSettleBlocks && b > 0) {
       const bool slipSteady = std::fabs(slip - prevSlip) <= control.slipTolerance * std::fabs(slip);
-      const bool rmsSteady = std::fabs(rms - prevRms) <= control.fluctuationTolerance * std::max(rms, 1e-300);
+      const bool rmsSteady = std::fabs(rms - prevRms) <= std::max(control.fluctuationTolerance * rms,
+                                                                  control.fluctuationFloor * std::fabs(slip));
       if (slipSteady && rmsSteady) {
         r.steady = true;
         break;

@@ -30,8 +30,9 @@
 // Quasi-steady criterion: the run proceeds in blocks of `blockDuration`; the system is quasi-steady
 // when, between two consecutive blocks, the block-mean slip changes by less than `slipTolerance`
 // (relative) and the block r.m.s. of the particle velocity fluctuation by less than
-// `fluctuationTolerance` (relative). Sampling then runs for `windowDuration`. If the criterion is
-// not met within `maxSettleBlocks`, the window is sampled anyway and `steady` is false (reported).
+// `fluctuationTolerance` (relative) or by less than `fluctuationFloor` x the slip. Sampling then
+// runs for `windowDuration`. If the criterion is not met within `maxSettleBlocks`, the window is
+// sampled anyway and `steady` is false (reported).
 #pragma once
 
 #include "dem/FluidModel.hpp"
@@ -108,6 +109,10 @@ struct RunControl {
   double sampleInterval = 0.0; // s between samples inside blocks and the window
   double slipTolerance = 0.05;
   double fluctuationTolerance = 0.15;
+  // Changes of the block r.m.s. below this fraction of the block-mean slip count as steady: a
+  // cell whose particles have come to rest relative to each other (the DEM-LBM cell at Re = 1
+  // decays to r.m.s. v_z ~ 1 % of the slip) then fluctuates around a noise floor by more than 15 %.
+  double fluctuationFloor = 0.01;
   int threads = 1;
 };
 

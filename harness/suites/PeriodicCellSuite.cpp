@@ -66,7 +66,7 @@ struct SuiteParameters {
   // DEM-PNM fluid step (exchange interval), in relaxation times; DEM-LBM exchanges every lattice
   // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
   double pnmStepRelaxationTimes = 0.2;
-  int maxSettleBlocks = 3;
+  int maxSettleBlocks = 8;
   // DEM-LBM: lattice steps at most to develop the flow through the initial packing at rest
   // before the particles move (lbm::LbmFluidConfig::developFlowMaxSteps).
   long long lbmDevelopMaxSteps = 1500;
@@ -370,7 +370,8 @@ public:
     md << stops.str() << metricsTable.str();
     md << fmt::format(
         "\nReading the table: `steady = no` means the quasi-steady criterion (block-mean slip within "
-        "5 %, block r.m.s. of v_z within 15 % between consecutive blocks) was not met in {} settle "
+        "5 %, block r.m.s. of v_z within 15 % or within 1 % of the slip between consecutive blocks) was "
+        "not met in {} settle "
         "blocks; such a run is sampled anyway and its PDF describes the transient after the release "
         "of the particles, not the quasi-steady state.{} The std v' of the middle 60 % of the cell "
         "height tells a boundary layer at the pore network's fixed-pressure faces from a whole-bed "
