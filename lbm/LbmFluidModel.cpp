@@ -60,6 +60,7 @@ LbmFluidModel::LbmFluidModel(const LbmFluidConfig& c, std::ostream* log) : confi
   cfg.boundaryLaw = c.options.boundaryLaw;
   cfg.tau = c.options.tau;
   cfg.magic = c.options.magic;
+  cfg.dampSandwichedNodes = c.dampSandwichedNodes;
   solver_ = Solver::create(cfg);
   for (int a = 0; a < 3; ++a) {
     if (c.periodic[a])

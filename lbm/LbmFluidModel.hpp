@@ -22,6 +22,11 @@
 // (measured in the periodic 7.5 d_p cell at Re = 0.1 and 8 cells per diameter: |u| of one gap node
 // 0.06 -> 0.30 lu in 500 steps, with the Ladd and with the Bouzidi law). Averaging two consecutive
 // steps removes the period-2 part of the force and breaks the feedback; the steady force is unchanged.
+// At low viscosity (tau 0.52, Re = 10 in the cell) that was not enough: a node between spheres
+// 0.19 and 0.70 lu away diverged after ~1100 coupled steps. So the mode itself is damped too
+// (dampSandwichedNodes, lbm/Solver.cpp): the two bounced populations streaming into a node with
+// links on both sides of one direction pair are replaced by their mean (no momentum along the
+// pair, mass kept, the momentum handed to the two spheres).
 //
 // Mass correction (massCorrectionEvery > 0): moving boundaries do not conserve fluid mass. A node
 // a sphere covers takes its (front, compressed) density away, the node it uncovers is refilled at
@@ -78,6 +83,7 @@ struct LbmFluidConfig {
   double maxLatticeSpeed = 0.3 / 1.7320508075688772; // |u| (lu) that stops the run: Mach 0.3
   bool averageForceOverTwoSteps = true;              // Ladd 1994, see the header comment
   int massCorrectionEvery = 10;
+  bool dampSandwichedNodes = true;       // SolverConfig::dampSandwichedNodes (sub-cell gaps)
   long long developFlowMaxSteps = 0;     // steps; 0 = start from fluid at rest
   double developFlowTolerance = 1e-3;    // relative change of the mean fluid speed over 50 steps
   long long developFlowRampSteps = 1000; // the body force rises linearly over these steps // steps; 0 = no

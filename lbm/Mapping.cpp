@@ -17,7 +17,7 @@ using d3q19::Q;
 
 Geometry::Geometry(const GridShape& shape, std::array<bool, 3> periodic)
     : shape_(shape), periodic_(periodic), owner_(shape.cells, Fluid), staticOwner_(shape.cells, Fluid),
-      wasParticle_(shape.cells, 0) {
+      wasParticle_(shape.cells, 0), linkDirections_(shape.cells, 0) {
   for (int i = 0; i < Q; ++i)
     offset_[i] = cx[i] + static_cast<std::ptrdiff_t>(shape.sx) *
                              (cy[i] + static_cast<std::ptrdiff_t>(shape.ny) * cz[i]);
@@ -210,6 +210,8 @@ void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw 
   // The cells are split into one contiguous chunk per thread; each thread counts its links per
   // direction, the counts give every (thread, direction) its place, and each thread fills its
   // own: the order, and so the result, depends only on the thread count.
+  for (const Link& l : particleLinks_)
+    linkDirections_[l.fluid] = 0;
   const std::size_t m = particleCells_.size();
   linkMask_.assign(m, 0);
   const int threads = m >= 20000 ? std::max(1, omp_get_max_threads()) : 1;
@@ -301,6 +303,8 @@ void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw 
           }
         }
         l.arm = pf + double(l.q) * c;
+#pragma omp atomic
+        linkDirections_[f] |= 1u << i;
       }
     }
   }

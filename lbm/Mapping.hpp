@@ -68,6 +68,8 @@ public:
 
   const std::vector<Link>& wallLinks() const { return wallLinks_; }
   const std::vector<Link>& particleLinks() const { return particleLinks_; }
+  // Per cell, bit i set when a particle link (x_f = this cell, i) exists (rebuilt with the links).
+  std::uint32_t particleLinkDirections(std::size_t cell) const { return linkDirections_[cell]; }
   struct Change {
     std::uint32_t cell;
     std::int32_t particle;
@@ -93,7 +95,9 @@ private:
   std::vector<std::uint32_t> sortedCells_;      // scratch of the row sort
   std::vector<dem::Vec3> sortedArms_;
   std::vector<std::array<int, 3>> sortedXyz_;
-  std::vector<std::uint32_t> linkMask_; // scratch: per particle cell, directions with a link
+  std::vector<std::uint32_t> linkMask_;
+  std::vector<std::uint32_t> linkDirections_; // lattice-sized, see particleLinkDirections // scratch: per
+                                              // particle cell, directions with a link
   std::vector<Link> wallLinks_, particleLinks_;
   std::vector<Change> covered_, uncovered_;
 };

@@ -261,6 +261,58 @@ private:
     }
   }
 
+  // A fluid node with particle links on both sides of one direction pair (i, ibar) sits in a
+  // sub-cell gap: the bounce-back reverses its momentum along c_i every step and the collision
+  // cannot damp it (LbmFluidModel.hpp). The two bounced populations that stream into it are set to
+  // their mean: no momentum along the pair, mass kept. The momentum the node loses goes to the two
+  // spheres, half each, with the torque about their centres taken at the solid nodes (the wall
+  // velocity term of the correction is dropped: |u_w| << 1).
+  void dampSandwichedPairs(const std::vector<Link>& links, std::vector<double>& acc) {
+    const std::int32_t np = static_cast<std::int32_t>(spheres_.size());
+    for (const Link& l : links) {
+      const int i = l.dir, o = opposite(i);
+      if (i > o || !(geometry_.particleLinkDirections(l.fluid) & (1u << o)))
+        continue;
+      const dem::Vec3 xf = cellPosition(l.fluid);
+      std::uint32_t other;
+      if (!geometry_.neighbour(int(xf.x), int(xf.y), int(xf.z), o, other))
+        continue;
+      const std::int32_t p2 = geometry_.owner(other);
+      if (p2 < 0 || p2 >= np || l.owner < 0 || l.owner >= np)
+        continue;
+      Real_T& b1 = src_.pop(o)[l.solid]; // streams into the node as f_ibar
+      Real_T& b2 = src_.pop(i)[other];   // streams into the node as f_i
+      const double mean = 0.5 * (double(b1) + double(b2));
+      const dem::Vec3 c = velocityVector(i);
+      const dem::Vec3 f1 = c * (mean - double(b1)), f2 = -c * (mean - double(b2));
+      b1 = Real_T(mean);
+      b2 = Real_T(mean);
+      const auto add = [&](std::int32_t p, const dem::Vec3& f, std::uint32_t solidCell) {
+        dem::Vec3 arm = cellPosition(solidCell) - spheres_[p].centre;
+        const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
+        for (int a = 0; a < 3; ++a)
+          if (geometry_.periodic(a))
+            arm[a] -= n[a] * std::round(arm[a] / n[a]);
+        const dem::Vec3 t = dem::cross(arm, f);
+        double* a = acc.data() + 6 * p;
+        a[0] += f.x;
+        a[1] += f.y;
+        a[2] += f.z;
+        a[3] += t.x;
+        a[4] += t.y;
+        a[5] += t.z;
+      };
+      add(l.owner, f1, l.solid);
+      add(p2, f2, other);
+    }
+  }
+
+  // Lattice coordinates (x, y, z) of a cell index.
+  dem::Vec3 cellPosition(std::uint32_t c) const {
+    return {double(c % shape_.sx), double((c / shape_.sx) % shape_.ny),
+            double(c / (static_cast<std::size_t>(shape_.sx) * shape_.ny))};
+  }
+
   // Step 2 of Solver.hpp: bounced populations into the solid slots, and momentum exchange.
   // Each link writes its own solid slot and reads only fluid slots, so links run in parallel;
   // forces go to per-thread accumulators (OpenMP array reduction) and are summed after.
@@ -311,6 +363,8 @@ private:
         accp[2] += f.z;
       }
     }
+    if (particles && config_.dampSandwichedNodes)
+      dampSandwichedPairs(links, acc);
     if (particles) {
       for (std::size_t p = 0; p < np; ++p) {
         force_[p] += dem::Vec3{acc[6 * p], acc[6 * p + 1], acc[6 * p + 2]};

@@ -56,6 +56,8 @@ struct SolverConfig {
   double tau = 1.0;
   double magic = 3.0 / 16.0;
   KernelVariant kernel = KernelVariant::SplitPrefetch; // fastest measured (notes)
+  // Average the two bounced populations of a fluid node in a sub-cell gap (Solver.cpp).
+  bool dampSandwichedNodes = false;
 };
 
 enum class OpenKind { Pressure, Velocity };

@@ -1,9 +1,11 @@
 // The coupled DEM-LBM periodic 7.5 d_p cell of suite periodic-cell (harness/comparison) on its
 // hardest case for stability: Re = 0.1 at 8 cells per diameter with tau = 1. Before the force
 // averaging of lbm::LbmFluidModel a fluid node trapped in a near-contact gap grew a period-2
-// momentum mode and the run stopped within ~700 LBM steps (lbm/LbmFluidModel.hpp). The control
-// run with the averaging off must still stop (the test can fail); the averaged run must stay
-// bounded, keep the mean fluid density at 1 and keep the buoyant weight balanced.
+// momentum mode and the run stopped within ~700 LBM steps (lbm/LbmFluidModel.hpp). Two remedies
+// are on in production: the two-step force average and the damping of sandwiched nodes
+// (lbm/Solver.cpp dampSandwichedPairs); each alone removes the divergence of this case. The control
+// run with both off must still stop (the test can fail); the protected run must stay bounded and
+// keep the mean fluid density at 1.
 #include "dem/Simulation.hpp"
 #include "harness/comparison/CellMethods.hpp"
 #include "harness/comparison/CoupledRun.hpp"
@@ -27,7 +29,8 @@ struct CellRun {
   double forceOverWeight = 0.0;
 };
 
-CellRun runCell(bool averageForce, long lbmSteps) {
+CellRun runCell(bool protect, long lbmSteps) {
+  const bool averageForce = protect;
   const CellParameters cell;
   const FlowPoint flow = flowPointFor(cell, 0.1);
   const dem::Packing packing = cellPacking(cell);
@@ -40,6 +43,7 @@ CellRun runCell(bool averageForce, long lbmSteps) {
   settings.developFlowMaxSteps = 0; // start from rest: the impulsive start is the harder case
   lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
   config.healthEvery = 10;
+  config.dampSandwichedNodes = protect;
   auto model = std::make_unique<lbm::LbmFluidModel>(config, nullptr);
   const lbm::LbmFluidModel* raw = model.get();
   const double dt = model->fluidTimeStep();
@@ -61,21 +65,21 @@ CellRun runCell(bool averageForce, long lbmSteps) {
   for (const dem::Vec3& f : sim.externalForce())
     fz += f.z;
   r.forceOverWeight = fz / (cell.buoyantWeight() * static_cast<double>(packing.size()));
-  std::printf("average %d: %g steps, stopped %d (%s), max Mach %.4f, density change %.2e, F/W %.4f\n",
+  std::printf("protected %d: %g steps, stopped %d (%s), max Mach %.4f, density change %.2e, F/W %.4f\n",
               averageForce, r.diagnostics["lbm_steps"], r.stopped, r.message.c_str(),
               r.diagnostics["mach_max_sampled"], r.diagnostics["mean_fluid_density_change"],
               r.forceOverWeight);
   return r;
 }
 
-TEST(PeriodicCellLbm, GapModeStopsTheRunWithoutForceAveraging) {
+TEST(PeriodicCellLbm, GapModeStopsTheRunWithoutItsTwoRemedies) {
   const CellRun r = runCell(false, 1000);
   ASSERT_TRUE(r.stopped) << "the control run was expected to diverge";
   EXPECT_NE(r.message.find("step"), std::string::npos);
   EXPECT_NE(r.message.find("cell ("), std::string::npos);
 }
 
-TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveraging) {
+TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndGapDamping) {
   const CellRun r = runCell(true, 1000);
   ASSERT_FALSE(r.stopped) << r.message;
   EXPECT_EQ(r.diagnostics.at("lbm_steps"), 1000.0);
