@@ -55,6 +55,16 @@ inline double equilibrium(int i, double rho, const dem::Vec3& u) {
   return w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * dem::norm2(u));
 }
 
+// Adds a force and a torque to a particle's six accumulators (fx, fy, fz, tx, ty, tz).
+inline void addForceAndTorque(double* a, const dem::Vec3& f, const dem::Vec3& t) {
+  a[0] += f.x;
+  a[1] += f.y;
+  a[2] += f.z;
+  a[3] += t.x;
+  a[4] += t.y;
+  a[5] += t.z;
+}
+
 dem::Vec3 velocityVector(int i) {
   return {double(cx[i]), double(cy[i]), double(cz[i])};
 }
@@ -293,14 +303,7 @@ private:
         for (int a = 0; a < 3; ++a)
           if (geometry_.periodic(a))
             arm[a] -= n[a] * std::round(arm[a] / n[a]);
-        const dem::Vec3 t = dem::cross(arm, f);
-        double* a = acc.data() + 6 * p;
-        a[0] += f.x;
-        a[1] += f.y;
-        a[2] += f.z;
-        a[3] += t.x;
-        a[4] += t.y;
-        a[5] += t.z;
+        addForceAndTorque(acc.data() + 6 * p, f, dem::cross(arm, f));
       };
       add(l.owner, f1, l.solid);
       add(p2, f2, other);
@@ -348,14 +351,7 @@ private:
       src_.pop(o)[l.solid] = Real_T(b);
       if (particles) {
         const dem::Vec3 f = (c - uw) * fi + (c + uw) * b;
-        const dem::Vec3 t = dem::cross(l.arm, f);
-        double* a = accp + 6 * l.owner;
-        a[0] += f.x;
-        a[1] += f.y;
-        a[2] += f.z;
-        a[3] += t.x;
-        a[4] += t.y;
-        a[5] += t.z;
+        addForceAndTorque(accp + 6 * l.owner, f, dem::cross(l.arm, f));
       } else {
         const dem::Vec3 f = c * (fi + b);
         accp[0] += f.x;
