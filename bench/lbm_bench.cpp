@@ -17,7 +17,8 @@
 // BM_LbmMovingParticles/<cells per diameter>/<threads>: the lattice of the periodic 7.5 d cell
 // (suite periodic-cell) with its 403 spheres (eps = 0.5, dem::randomPacking) all moving, one full
 // coupled step per iteration (re-map with covering/refilling, Bouzidi bounce-back and momentum
-// exchange, sweep). Counters: MLUPS over all cells, the share of each component, particle_links.
+// exchange with the sandwiched-node damping, sweep), as lbm::LbmFluidModel runs it. Counters:
+// MLUPS over all cells, the share of each component, particle_links.
 // It shows what moving particles cost on top of the bare lattice of BM_Lbm.
 //
 // The machine is shared: besides the wall-clock counters (the contract) every benchmark reports
@@ -172,6 +173,7 @@ void BM_LbmMovingParticles(benchmark::State& state) {
   c.tau = 0.6;
   c.magic = 0.25;
   c.boundaryLaw = lbm::BoundaryLaw::Bouzidi;
+  c.dampSandwichedNodes = true; // as lbm::LbmFluidModel runs it
   auto solver = lbm::Solver::create(c);
   solver->geometry().buildWallLinks();
   solver->setRemapEachStep(true);

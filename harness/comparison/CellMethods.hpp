@@ -5,9 +5,11 @@
 //   difference starts at G L_z and is relaxed each fluid step so that the particle-fluid force
 //   balances the bed's buoyant weight (the paper's "suitable pressure difference", Fig. 4 style
 //   relaxation with delta = 0.5 applied to the force instead of the flow rate).
-// - LBM: fully periodic, Guo body force G on the fluid, plus G V_p on each particle; the force
-//   averaged over two LBM steps and the fluid mass corrected every 10 steps (LbmFluidModel.hpp:
-//   without them a node trapped in a near-contact gap diverged at every Re of the quick suite).
+// - LBM: fully periodic, Guo body force G on the fluid, plus G V_p on each particle. The
+//   defaults of lbm::LbmFluidConfig that the cell relies on (LbmFluidModel.hpp): the force averaged
+//   over two LBM steps and the sandwiched-node damping (without them a node trapped in a
+//   near-contact gap diverged at every Re of the quick suite), and the fluid mass corrected every
+//   10 steps.
 // Each factory returns a CoupledMethod whose meanFluidVelocityZ hook reads the model's mean
 // interstitial fluid velocity (SI).
 #pragma once
