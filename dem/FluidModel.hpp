@@ -33,6 +33,10 @@ public:
   virtual void exchange(const ParticleStateView& state, std::span<Vec3> force, std::span<Vec3> torque) = 0;
   // Accumulated wall time per named component, seconds.
   virtual std::vector<std::pair<std::string, double>> componentWallSeconds() const = 0;
+  // Mean interstitial fluid velocity after the last exchange, lab frame, m/s.
+  virtual Vec3 meanFluidVelocity() const = 0;
+  // Numbers worth reporting after a run (model-specific names, SI or dimensionless).
+  virtual std::vector<std::pair<std::string, double>> diagnostics() const = 0;
 };
 
 } // namespace dem

@@ -5,4 +5,4 @@ add_library(porebench_pnm STATIC Tessellation.cpp PoreGeometry.cpp Conductance.c
 target_include_directories(porebench_pnm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(porebench_pnm PUBLIC porebench_dem PRIVATE CGAL::CGAL CHOLMOD::CHOLMOD Eigen3::Eigen
                                                                  OpenMP::OpenMP_CXX porebench_options)
-target_sources(porebench_pnm PRIVATE PnmCoupling.cpp) # coupled DEM-PNM (comparison engineer, issue 5)
+target_sources(porebench_pnm PRIVATE PnmFluidModel.cpp) # coupled DEM-PNM (comparison engineer, issue 5)

@@ -4,7 +4,7 @@
 #include "harness/FluidRegistry.hpp"
 
 #include "dem/Simulation.hpp"
-#include "dempnm/PnmCoupling.hpp"
+#include "dempnm/PnmFluidModel.hpp"
 #include "lbm/LbmFluidModel.hpp"
 
 #include <iostream>
@@ -54,7 +54,7 @@ std::unique_ptr<dem::FluidModel> buildLbm(const dem::Scene& scene, const dem::Si
   return std::make_unique<lbm::LbmFluidModel>(c, &std::cerr);
 }
 
-// [pnm]: the pore network, explicit sequential coupling (dempnm/PnmCoupling.hpp); flow along z.
+// [pnm]: the pore network, explicit sequential coupling (dempnm/PnmFluidModel.hpp); flow along z.
 void readPnm(const TomlTable& table, dem::FluidSettings& s) {
   const TomlTable* t = &table;
   s.options["conductance"] =
@@ -70,7 +70,7 @@ void readPnm(const TomlTable& table, dem::FluidSettings& s) {
 
 std::unique_ptr<dem::FluidModel> buildPnm(const dem::Scene& scene, const dem::Simulation&) {
   const auto& f = *scene.fluid;
-  dempnm::PnmCouplingOptions o;
+  dempnm::PnmFluidConfig o;
   o.network.conductance = f.options.at("conductance");
   o.network.inertial = f.parameters.at("inertial") != 0.0;
   o.box = scene.domain.box;
@@ -82,7 +82,7 @@ std::unique_ptr<dem::FluidModel> buildPnm(const dem::Scene& scene, const dem::Si
   o.initialPressureDrop = f.parameters.at("pressure_drop");
   o.targetForce = f.parameters.at("target_force");
   o.boundaryDrag = f.parameters.at("boundary_drag") != 0.0;
-  return std::make_unique<dempnm::PnmCoupling>(o);
+  return std::make_unique<dempnm::PnmFluidModel>(o);
 }
 
 } // namespace

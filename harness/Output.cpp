@@ -52,25 +52,12 @@ fs::path sourceDir() {
   return POREBENCH_SOURCE_DIR;
 }
 
-double processCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 double peakRssMb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
-Stopwatch::Stopwatch() : wall0_(std::chrono::steady_clock::now()), cpu0_(processCpuSeconds()) {}
-double Stopwatch::wallSeconds() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
-}
-double Stopwatch::cpuSeconds() const {
-  return processCpuSeconds() - cpu0_;
-}
 
 Json caseToJson(const CaseResult& c) {
   Json j = Json::object();

@@ -6,6 +6,7 @@
 //   (wall, CPU, peak RSS) for the summary rows.
 #pragma once
 
+#include "dem/Stopwatch.hpp"
 #include "harness/Json.hpp"
 #include "harness/Suite.hpp"
 
@@ -30,18 +31,8 @@ std::string gitSha();
 // Folder of harness sources in the build's source tree (plots/ scripts are found relative to it).
 std::filesystem::path sourceDir();
 
-// Wall and process-CPU seconds since construction.
-class Stopwatch {
-public:
-  Stopwatch();
-  double wallSeconds() const;
-  double cpuSeconds() const;
-
-private:
-  std::chrono::steady_clock::time_point wall0_;
-  double cpu0_;
-};
-double processCpuSeconds();
+using dem::processCpuSeconds;
+using dem::Stopwatch; // dem/Stopwatch.hpp: the one timer
 double peakRssMb(); // peak resident set of this process so far, MiB
 
 struct SummaryHeader {

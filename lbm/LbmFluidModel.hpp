@@ -113,11 +113,11 @@ public:
   dem::Vec3 fluidMomentum() const;
   double fluidMass() const;
   // Mean fluid velocity over the fluid nodes (momentum / mass), m/s.
-  dem::Vec3 meanFluidVelocity() const;
+  dem::Vec3 meanFluidVelocity() const override;
   // Numbers worth reporting after a run: tau, cells per diameter, lattice size, steps, dt, the
   // largest fluid speed seen at the health checks (as a Mach number), particle links, the change of the mean
   // fluid density from 1 and the mass the correction added, as a fraction of the fluid mass.
-  std::vector<std::pair<std::string, double>> diagnostics() const;
+  std::vector<std::pair<std::string, double>> diagnostics() const override;
 
 private:
   void developFlow(std::vector<LatticeSphere> atRest, double time);

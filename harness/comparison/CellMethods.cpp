@@ -1,7 +1,7 @@
 // CellMethods: the two fluid models of the periodic cell (design in CellMethods.hpp).
 #include "harness/comparison/CellMethods.hpp"
 
-#include "dempnm/PnmCoupling.hpp"
+#include "dempnm/PnmFluidModel.hpp"
 #include "lbm/LbmFluidModel.hpp"
 
 #include <algorithm>
@@ -55,7 +55,7 @@ MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const
   if (!(settings.fluidTimeStep > 0.0))
     throw std::invalid_argument("pnmMethod: PnmSettings::fluidTimeStep must be > 0 s");
   return [cell, flow, settings](const dem::Scene& scene) {
-    dempnm::PnmCouplingOptions o;
+    dempnm::PnmFluidConfig o;
     o.network.inertial = settings.inertial;
     o.box = cellBox(cell);
     o.periodic = {true, true, false};
@@ -67,28 +67,14 @@ MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const
     o.targetForce = cell.buoyantWeight() * static_cast<double>(scene.particles.size());
     o.boundaryDrag = settings.boundaryDrag;
     o.largePoreFactor = settings.largePoreFactor;
-    auto model = std::make_unique<dempnm::PnmCoupling>(o);
-    const dempnm::PnmCoupling* raw = model.get();
-    CoupledMethod m;
-    m.name = "pnm";
-    m.model = std::move(model);
-    m.meanFluidVelocityZ = [raw] { return raw->meanFluidVelocityZ(); };
-    m.diagnostics = [raw] { return raw->diagnostics(); };
-    return m;
+    return CoupledMethod{"pnm", std::make_unique<dempnm::PnmFluidModel>(o)};
   };
 }
 
 MethodFactory lbmMethod(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings) {
   const lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
   return [config](const dem::Scene&) {
-    auto model = std::make_unique<lbm::LbmFluidModel>(config, &std::cerr);
-    const lbm::LbmFluidModel* raw = model.get();
-    CoupledMethod m;
-    m.name = "lbm";
-    m.model = std::move(model);
-    m.meanFluidVelocityZ = [raw] { return raw->meanFluidVelocity().z; };
-    m.diagnostics = [raw] { return raw->diagnostics(); };
-    return m;
+    return CoupledMethod{"lbm", std::make_unique<lbm::LbmFluidModel>(config, &std::cerr)};
   };
 }
 

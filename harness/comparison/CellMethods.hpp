@@ -1,5 +1,5 @@
 // CellMethods: how the periodic-cell comparison builds its two fluid models, DEM-PNM and DEM-LBM,
-// from the modules' public classes (dempnm::PnmCoupling, lbm::LbmFluidModel), with
+// from the modules' public classes (dempnm::PnmFluidModel, lbm::LbmFluidModel), with
 // the drive of the cell (harness/comparison/CoupledRun.hpp) translated into each model's terms:
 // - PNM: periodic in x and y, inlet (bottom) and outlet (top) at fixed pressures; the pressure
 //   difference starts at G L_z and is relaxed each fluid step so that the particle-fluid force
@@ -10,8 +10,6 @@
 //   over two LBM steps and the sandwiched-node damping (without them a node trapped in a
 //   near-contact gap diverged at every Re of the quick suite), and the fluid mass corrected every
 //   10 steps.
-// Each factory returns a CoupledMethod whose meanFluidVelocityZ hook reads the model's mean
-// interstitial fluid velocity (SI).
 #pragma once
 
 #include "harness/comparison/CoupledRun.hpp"

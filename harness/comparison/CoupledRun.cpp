@@ -121,7 +121,7 @@ struct Sample {
   double meanVz = 0.0, fluidVz = 0.0, rms = 0.0, meanForce = 0.0, meanVx = 0.0;
 };
 
-Sample takeSample(dem::Simulation& sim, const CoupledMethod& method) {
+Sample takeSample(dem::Simulation& sim) {
   Sample s;
   const auto v = sim.velocities();
   const auto f = sim.externalForce();
@@ -135,7 +135,7 @@ Sample takeSample(dem::Simulation& sim, const CoupledMethod& method) {
   for (const auto& vi : v)
     var += (vi.z - s.meanVz) * (vi.z - s.meanVz) / n;
   s.rms = std::sqrt(var);
-  s.fluidVz = method.meanFluidVelocityZ ? method.meanFluidVelocityZ() : 0.0;
+  s.fluidVz = sim.fluidModel()->meanFluidVelocity().z;
   return s;
 }
 
@@ -174,7 +174,7 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
     const int samples = std::max(1, static_cast<int>(std::lround(duration / control.sampleInterval)));
     for (int k = 0; k < samples; ++k) {
       sim.runFor(control.sampleInterval);
-      const Sample s = takeSample(sim, method);
+      const Sample s = takeSample(sim);
       checkFinite(s, r.method, sim.time());
       onSample(s);
     }
@@ -236,8 +236,7 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
   r.apparentPermeability = flow.viscosity * r.superficialSlip / cell.driveGradient();
   for (const auto& [name, seconds] : sim.effectWallSeconds())
     r.componentWall[name] = seconds;
-  if (method.diagnostics)
-    r.diagnostics = method.diagnostics();
+  r.diagnostics = sim.fluidModel()->diagnostics();
   r.wall_s = clock.wallSeconds();
   r.cpu_s = clock.cpuSeconds();
   r.peak_rss_mb = peakRssSinceResetMb();

@@ -91,14 +91,11 @@ dem::Packing cellPacking(const CellParameters& cell);
 // sliding_friction, Rayleigh-fraction time step. No fluid (the driver sets the model directly).
 dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing);
 
-// What the driver needs from a fluid model besides dem::FluidModel.
+// A fluid model for the driver; its mean fluid velocity and diagnostics come through
+// dem::FluidModel.
 struct CoupledMethod {
   std::string name; // "pnm", "lbm", ...
   std::unique_ptr<dem::FluidModel> model;
-  // Mean interstitial fluid velocity along z in the lab frame, m/s, after the last exchange.
-  std::function<double()> meanFluidVelocityZ;
-  // Model diagnostics worth reporting at the end (counts, tau, Mach, retessellations, ...).
-  std::function<std::vector<std::pair<std::string, double>>()> diagnostics;
 };
 
 struct RunControl {

@@ -23,7 +23,7 @@
 #include "dem/PackingGenerator.hpp"
 #include "dem/Simulation.hpp"
 #include "dempnm/Permeability.hpp"
-#include "dempnm/PnmCoupling.hpp"
+#include "dempnm/PnmFluidModel.hpp"
 #include "harness/Suite.hpp"
 #include "harness/suites/Suites.hpp"
 #include "lbm/LbmFluidModel.hpp"
@@ -447,7 +447,7 @@ Verdict pnmCoupledParticlesLeaveTop(CaseResult& c, bool quick) {
   s.run.rayleighFraction = 0.2;
   s.run.duration = quick ? 0.04 : 0.15;
   const double weightPerArea = (rhoP - 1.2) * 9.81 * solid / (box.size().x * box.size().y);
-  dempnm::PnmCouplingOptions o;
+  dempnm::PnmFluidConfig o;
   o.box = box;
   o.viscosity = 1.8e-5;
   o.density = 1.2;
@@ -458,16 +458,15 @@ Verdict pnmCoupledParticlesLeaveTop(CaseResult& c, bool quick) {
               {"duration_s", s.run.duration}};
   try {
     dem::Simulation sim(s);
-    sim.setFluidModel(std::make_unique<dempnm::PnmCoupling>(o));
+    sim.setFluidModel(std::make_unique<dempnm::PnmFluidModel>(o));
     sim.run();
     std::size_t above = 0;
     for (const dem::Vec3& x : sim.positions())
       above += x.z > box.hi.z ? 1 : 0;
     const bool finite = allFinite(sim.positions()) && allFinite(sim.velocities()) && allFinite(sim.forces());
     c.metrics["particles_above_top"] = static_cast<double>(above);
-    if (const auto* model = dynamic_cast<const dempnm::PnmCoupling*>(sim.fluidModel()))
-      for (const auto& [key, value] : model->diagnostics())
-        c.metrics["diag_" + key] = value;
+    for (const auto& [key, value] : sim.fluidModel()->diagnostics())
+      c.metrics["diag_" + key] = value;
     return {finite, std::to_string(above) + " of " + std::to_string(sim.size()) +
                         " particles above the network's box after " + fmtNumber(sim.time()) + " s, state " +
                         (finite ? "finite" : "NOT finite")};

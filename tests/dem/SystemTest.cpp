@@ -294,6 +294,8 @@ public:
   std::vector<std::pair<std::string, double>> componentWallSeconds() const override {
     return {{"solve", 0.0}};
   }
+  Vec3 meanFluidVelocity() const override { return Vec3{}; }
+  std::vector<std::pair<std::string, double>> diagnostics() const override { return {}; }
 
 private:
   double dtf_;

@@ -8,8 +8,8 @@ add_executable(pnm_validation_test pnm_validation_test.cpp)
 target_include_directories(pnm_validation_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pnm_validation_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
 gtest_discover_tests(pnm_validation_test PROPERTIES LABELS validation)
-# Coupled pore network (dempnm/PnmCoupling, comparison engineer): velocity term invariances.
-add_executable(pnm_coupling_test pnm_coupling_test.cpp)
-target_include_directories(pnm_coupling_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(pnm_coupling_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
-gtest_discover_tests(pnm_coupling_test PROPERTIES LABELS unit)
+# Coupled pore network (dempnm/PnmFluidModel, comparison engineer): velocity term invariances.
+add_executable(pnm_fluid_model_test pnm_fluid_model_test.cpp)
+target_include_directories(pnm_fluid_model_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pnm_fluid_model_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
+gtest_discover_tests(pnm_fluid_model_test PROPERTIES LABELS unit)

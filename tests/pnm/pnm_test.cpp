@@ -5,7 +5,7 @@
 #include "dempnm/GeometryKernels.hpp"
 #include "dempnm/NestedDissection.hpp"
 #include "dempnm/Permeability.hpp"
-#include "dempnm/PnmCoupling.hpp"
+#include "dempnm/PnmFluidModel.hpp"
 #include "dempnm/PressureSolver.hpp"
 #include "tests/pnm/PnmTestPackings.hpp"
 
@@ -357,7 +357,7 @@ TEST(PnmInput, ErrorsNameTheProblem) {
   EXPECT_THROW(computePermeability(empty), std::invalid_argument);
 }
 
-TEST(PnmCouplingInput, ParticleLeavingTheBoxIsAnInstabilityNamingTimeParticleAndFix) {
+TEST(PnmFluidModelInput, ParticleLeavingTheBoxIsAnInstabilityNamingTimeParticleAndFix) {
   // A bed blown out of the top of the network's box (stability suite pnm_coupled_particles_leave_top):
   // the exchange in which a centre is above the non-periodic top face must stop with
   // dem::InstabilityError naming the time, the exchange step, the particle, its position, the box and
@@ -365,13 +365,13 @@ TEST(PnmCouplingInput, ParticleLeavingTheBoxIsAnInstabilityNamingTimeParticleAnd
   const auto p = pnmtest::randomBed(0.44, 60, {true, true, false}, 5);
   std::vector<dem::Vec3> x = p.packing.centre, v(x.size()), w(x.size());
   const std::vector<double> r = p.packing.radius;
-  dempnm::PnmCouplingOptions o;
+  dempnm::PnmFluidConfig o;
   o.box = p.packing.box;
   o.viscosity = 1.8e-5;
   o.density = 1.2;
   o.fluidTimeStep = 1e-4;
   o.initialPressureDrop = 10.0;
-  dempnm::PnmCoupling model(o);
+  dempnm::PnmFluidModel model(o);
   std::vector<dem::Vec3> f(x.size()), t(x.size());
   model.exchange({x, v, w, r, 0.0}, f, t);
   EXPECT_GT(model.superficialRelativeVelocity(), 0.0);

@@ -1,4 +1,4 @@
-// PnmCoupling (dempnm/PnmCoupling.hpp): the velocity term of the coupled pore network.
+// PnmFluidModel (dempnm/PnmFluidModel.hpp): the velocity term of the coupled pore network.
 // The particle velocity enters only through dV_i/dt = sum_j A_ij n_ij . vbar_ij (the paper's
 // three-particle mean velocity at a throat, Eq. 4). Two properties that must hold exactly:
 // - Galilean invariance: a uniform translation of every particle changes no pore volume, so the
@@ -6,7 +6,7 @@
 // - resistance: one particle moving up through a resting bed squeezes the pores ahead of it, so the
 //   fluid force on it along z drops (it must decrease; no magnitude is claimed).
 #include "dem/PackingGenerator.hpp"
-#include "dempnm/PnmCoupling.hpp"
+#include "dempnm/PnmFluidModel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,7 +29,7 @@ Bed makeBed() {
 }
 
 std::vector<dem::Vec3> forcesFor(const Bed& b, const std::vector<dem::Vec3>& velocity) {
-  dempnm::PnmCouplingOptions o;
+  dempnm::PnmFluidConfig o;
   o.box = b.packing.box;
   o.periodic = {true, true, false};
   o.viscosity = 0.1;
@@ -37,14 +37,14 @@ std::vector<dem::Vec3> forcesFor(const Bed& b, const std::vector<dem::Vec3>& vel
   o.fluidTimeStep = 1e-3;
   o.initialPressureDrop = 100.0;
   o.boundaryDrag = false;
-  dempnm::PnmCoupling model(o);
+  dempnm::PnmFluidModel model(o);
   std::vector<dem::Vec3> f(b.packing.size()), t(b.packing.size());
   const dem::ParticleStateView view{b.packing.centre, velocity, b.omega, b.packing.radius, 0.0};
   model.exchange(view, f, t);
   return f;
 }
 
-TEST(PnmCoupling, UniformTranslationChangesNoForce) {
+TEST(PnmFluidModel, UniformTranslationChangesNoForce) {
   const Bed b = makeBed();
   const auto f0 = forcesFor(b, std::vector<dem::Vec3>(b.packing.size()));
   const auto f1 = forcesFor(b, std::vector<dem::Vec3>(b.packing.size(), dem::Vec3{0.003, -0.002, 0.01}));
@@ -56,7 +56,7 @@ TEST(PnmCoupling, UniformTranslationChangesNoForce) {
   EXPECT_LT(diff, 1e-9 * scale);
 }
 
-TEST(PnmCoupling, MovingParticleFeelsResistance) {
+TEST(PnmFluidModel, MovingParticleFeelsResistance) {
   const Bed b = makeBed();
   // An interior particle (away from the inlet and outlet faces).
   std::size_t k = 0;

@@ -1,4 +1,4 @@
-// PnmCoupling: the pore network as a dem::FluidModel for coupled DEM-PNM dynamics (the paper's
+// PnmFluidModel: the pore network as a dem::FluidModel for coupled DEM-PNM dynamics (the paper's
 // Fig. 2: explicit, sequential; issue 5 item 1). Written by the comparison engineer on top of
 // dempnm::FlowNetwork (tessellation, geometry, conductances, CHOLMOD solve, Eqs. 6-7 forces).
 //
@@ -50,7 +50,7 @@ namespace dempnm {
 
 class FlowNetwork;
 
-struct PnmCouplingOptions {
+struct PnmFluidConfig {
   PnmOptions network;                              // conductance law, inertial term, ...
   dem::Box box;                                    // the domain
   std::array<bool, 3> periodic{true, true, false}; // of the pore network; the flow axis is z
@@ -65,31 +65,31 @@ struct PnmCouplingOptions {
   double largePoreFactor = 3.0;
 };
 
-class PnmCoupling : public dem::FluidModel {
+class PnmFluidModel : public dem::FluidModel {
 public:
   // Throws std::invalid_argument naming the bad option (non-positive viscosity, time step, box,
   // a periodic flow axis, negative fractions).
-  explicit PnmCoupling(const PnmCouplingOptions& options);
-  ~PnmCoupling() override;
+  explicit PnmFluidModel(const PnmFluidConfig& options);
+  ~PnmFluidModel() override;
 
   std::string name() const override { return "pnm"; }
   double fluidTimeStep() const override { return options_.fluidTimeStep; }
   void exchange(const dem::ParticleStateView& state, std::span<dem::Vec3> force,
                 std::span<dem::Vec3> torque) override;
   std::vector<std::pair<std::string, double>> componentWallSeconds() const override;
+  dem::Vec3 meanFluidVelocity() const override { return {0.0, 0.0, meanFluidVelocity_}; } // along z only
+  std::vector<std::pair<std::string, double>> diagnostics() const override;
 
   // After the last exchange:
   double pressureDrop() const { return pressureDrop_; }            // Pa
   double superficialRelativeVelocity() const;                      // Q / A along z, m/s
-  double meanFluidVelocityZ() const { return meanFluidVelocity_; } // interstitial, lab frame, m/s
   double porosity() const { return porosity_; }
-  std::vector<std::pair<std::string, double>> diagnostics() const;
 
 private:
   void rebuild(const dem::ParticleStateView& state);
   void addSeconds(const std::string& name, double s);
 
-  PnmCouplingOptions options_;
+  PnmFluidConfig options_;
   std::unique_ptr<FlowNetwork> network_;
   std::vector<dem::Vec3> previous_;   // wrapped positions at the last exchange
   std::vector<dem::Vec3> continuous_; // unwrapped positions

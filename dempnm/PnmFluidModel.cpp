@@ -1,5 +1,5 @@
-// PnmCoupling.cpp: the coupled DEM-PNM exchange (design in PnmCoupling.hpp).
-#include "dempnm/PnmCoupling.hpp"
+// PnmFluidModel.cpp: the coupled DEM-PNM exchange (design in PnmFluidModel.hpp).
+#include "dempnm/PnmFluidModel.hpp"
 
 #include "dem/InstabilityError.hpp"
 #include "dempnm/FlowNetwork.hpp"
@@ -42,7 +42,7 @@ void checkInsideBox(const dem::ParticleStateView& state, const dem::Box& box,
       if (finite && (periodic[a] || (x[a] >= box.lo[a] && x[a] <= box.hi[a])))
         continue;
       std::ostringstream m;
-      m << "PnmCoupling: at t = " << state.time << " s (fluid exchange step " << exchange << "), particle "
+      m << "PnmFluidModel: at t = " << state.time << " s (fluid exchange step " << exchange << "), particle "
         << i << " at (" << x.x << ", " << x.y << ", " << x.z << ") m has its centre ";
       if (!finite)
         m << "not finite: the DEM state diverged; lower the time step (run.rayleigh_fraction) or the "
@@ -62,26 +62,26 @@ void checkInsideBox(const dem::ParticleStateView& state, const dem::Box& box,
 
 } // namespace
 
-PnmCoupling::PnmCoupling(const PnmCouplingOptions& options) : options_(options) {
+PnmFluidModel::PnmFluidModel(const PnmFluidConfig& options) : options_(options) {
   if (!(options.viscosity > 0.0))
-    throw std::invalid_argument("PnmCoupling: viscosity must be > 0 Pa s");
+    throw std::invalid_argument("PnmFluidModel: viscosity must be > 0 Pa s");
   if (!(options.fluidTimeStep > 0.0))
-    throw std::invalid_argument("PnmCoupling: fluidTimeStep must be > 0 s");
+    throw std::invalid_argument("PnmFluidModel: fluidTimeStep must be > 0 s");
   if (!(options.box.volume() > 0.0))
-    throw std::invalid_argument("PnmCoupling: the box must have a positive volume");
+    throw std::invalid_argument("PnmFluidModel: the box must have a positive volume");
   if (options.periodic[2])
-    throw std::invalid_argument("PnmCoupling: the flow axis z must not be periodic for the network "
+    throw std::invalid_argument("PnmFluidModel: the flow axis z must not be periodic for the network "
                                 "(fixed pressures at the bottom and top faces)");
   if (options.retessellationFraction < 0.0 || options.largePoreFactor <= 0.0)
-    throw std::invalid_argument("PnmCoupling: retessellationFraction must be >= 0 and largePoreFactor > 0");
+    throw std::invalid_argument("PnmFluidModel: retessellationFraction must be >= 0 and largePoreFactor > 0");
   if (options.network.inertial && !(options.density > 0.0))
-    throw std::invalid_argument("PnmCoupling: the inertial throat term needs a fluid density > 0");
+    throw std::invalid_argument("PnmFluidModel: the inertial throat term needs a fluid density > 0");
   pressureDrop_ = options.initialPressureDrop;
 }
 
-PnmCoupling::~PnmCoupling() = default;
+PnmFluidModel::~PnmFluidModel() = default;
 
-void PnmCoupling::addSeconds(const std::string& name, double s) {
+void PnmFluidModel::addSeconds(const std::string& name, double s) {
   for (auto& [n, v] : seconds_)
     if (n == name) {
       v += s;
@@ -90,7 +90,7 @@ void PnmCoupling::addSeconds(const std::string& name, double s) {
   seconds_.emplace_back(name, s);
 }
 
-void PnmCoupling::rebuild(const dem::ParticleStateView& state) {
+void PnmFluidModel::rebuild(const dem::ParticleStateView& state) {
   if (network_)
     for (const auto& [n, s] : network_->componentSeconds())
       addSeconds(n, s);
@@ -138,7 +138,7 @@ void PnmCoupling::rebuild(const dem::ParticleStateView& state) {
   }
 }
 
-void PnmCoupling::exchange(const dem::ParticleStateView& state, std::span<Vec3> force,
+void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3> force,
                            std::span<Vec3> torque) {
   const std::size_t n = state.position.size();
   const double lz = options_.box.size().z;
@@ -236,7 +236,7 @@ void PnmCoupling::exchange(const dem::ParticleStateView& state, std::span<Vec3> 
   if (options_.targetForce > 0.0) {
     if (!(fz > 0.0) || !std::isfinite(fz))
       throw std::runtime_error(
-          "PnmCoupling: the particle-fluid force along z is " + std::to_string(fz) +
+          "PnmFluidModel: the particle-fluid force along z is " + std::to_string(fz) +
           " N at t = " + std::to_string(state.time) +
           " s; the force-balance control needs it positive (check the pressure drop sign and "
           "the boundary pores)");
@@ -244,11 +244,11 @@ void PnmCoupling::exchange(const dem::ParticleStateView& state, std::span<Vec3> 
   }
 }
 
-double PnmCoupling::superficialRelativeVelocity() const {
+double PnmFluidModel::superficialRelativeVelocity() const {
   return network_ ? network_->superficialVelocity() : 0.0;
 }
 
-std::vector<std::pair<std::string, double>> PnmCoupling::componentWallSeconds() const {
+std::vector<std::pair<std::string, double>> PnmFluidModel::componentWallSeconds() const {
   auto out = seconds_;
   if (network_)
     for (const auto& [name, s] : network_->componentSeconds()) {
@@ -261,7 +261,7 @@ std::vector<std::pair<std::string, double>> PnmCoupling::componentWallSeconds() 
   return out;
 }
 
-std::vector<std::pair<std::string, double>> PnmCoupling::diagnostics() const {
+std::vector<std::pair<std::string, double>> PnmFluidModel::diagnostics() const {
   const double e = std::max<double>(1.0, static_cast<double>(exchanges_));
   std::vector<std::pair<std::string, double>> d = {
       {"exchanges", static_cast<double>(exchanges_)},
