@@ -1,7 +1,8 @@
 # porebench_dem: the shared DEM engine (Simulation), packings (PackingGenerator, PackingIo) and
 # the shared contracts (Vec3, Packing, Scene, FluidModel). Uses no other project module.
 add_library(porebench_dem STATIC
-  Scene.cpp
+  Params.cpp
+  Effects.cpp
   TimeStep.cpp
   PackingIo.cpp
   PackingGenerator.cpp

@@ -7,21 +7,21 @@
 // (explicit sequential coupling, the paper's Fig. 2).
 #pragma once
 
+#include "dem/Vec3.hpp"
+
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "dem/Vec3.hpp"
-
 namespace dem {
 
 struct ParticleStateView {
-  std::span<const Vec3> position; // m
-  std::span<const Vec3> velocity; // m/s
+  std::span<const Vec3> position;        // m
+  std::span<const Vec3> velocity;        // m/s
   std::span<const Vec3> angularVelocity; // rad/s
-  std::span<const double> radius; // m
-  double time = 0.0; // s
+  std::span<const double> radius;        // m
+  double time = 0.0;                     // s
 };
 
 class FluidModel {

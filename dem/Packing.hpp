@@ -3,11 +3,11 @@
 // (`porebench permeability`, the permeability and bed suites). Everything is SI.
 #pragma once
 
+#include "dem/Vec3.hpp"
+
 #include <array>
 #include <string>
 #include <vector>
-
-#include "dem/Vec3.hpp"
 
 namespace dem {
 
@@ -23,7 +23,7 @@ struct Box {
 struct Packing {
   Box box;
   std::array<bool, 3> periodic{false, false, false};
-  std::vector<Vec3> centre; // m
+  std::vector<Vec3> centre;   // m
   std::vector<double> radius; // m
   std::size_t size() const { return centre.size(); }
 };
@@ -34,9 +34,9 @@ struct Packing {
 // inlet and outlet and the remaining non-periodic faces are no-slip walls.
 struct PermeabilityProblem {
   Packing packing;
-  int axis = 2; // 0 = x, 1 = y, 2 = z
+  int axis = 2;              // 0 = x, 1 = y, 2 = z
   double viscosity = 1.8e-5; // Pa s
-  double density = 1.2; // kg/m^3 (only the inertial term and LBM Mach/Re bookkeeping use it)
+  double density = 1.2;      // kg/m^3 (only the inertial term and LBM Mach/Re bookkeeping use it)
 };
 
 struct PermeabilityResult {

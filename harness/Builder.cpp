@@ -1,9 +1,7 @@
 // Builder: see Builder.hpp.
 #include "harness/Builder.hpp"
 
-#include "harness/FluidRegistry.hpp"
-
-#include <stdexcept>
+#include <iostream>
 
 namespace harness {
 
@@ -13,15 +11,21 @@ std::unique_ptr<dem::Simulation> buildSimulation(const dem::Scene& scene, const 
   return std::make_unique<dem::Simulation>(scene, simOptions);
 }
 
-std::string attachFluidModel(const dem::Scene& scene, dem::Simulation& simulation) {
-  if (!scene.fluid)
+std::string attachFluidModel(const SceneFile& file, dem::Simulation& simulation) {
+  if (!file.fluid)
     return "";
-  const FluidModelEntry* entry = findFluidModel(scene.fluid->model);
-  if (!entry || !entry->build)
-    throw std::invalid_argument("fluid model \"" + scene.fluid->model +
-                                "\" cannot be built in this porebench");
-  simulation.setFluidModel(entry->build(scene, simulation));
-  return entry->name;
+  FluidContext context;
+  context.box = file.scene.domain.box;
+  context.periodic = file.scene.domain.periodic;
+  context.viscosity = file.fluid->viscosity;
+  context.density = file.fluid->density;
+  double sum = 0.0;
+  for (double r : simulation.radii())
+    sum += 2.0 * r;
+  context.meanDiameter = simulation.size() ? sum / static_cast<double>(simulation.size()) : 0.0;
+  context.log = &std::cerr;
+  simulation.setFluidModel(buildFluidModel(file.fluid->model, file.fluid->config, context));
+  return file.fluid->model;
 }
 
 } // namespace harness

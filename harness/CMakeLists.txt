@@ -8,18 +8,10 @@ file(GLOB harness_metric_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/M
 file(GLOB harness_comparison_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/comparison/*.cpp)
 file(GLOB harness_plot_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.py)
 
-# `porebench permeability` calls the fluid modules' computePermeability once they are implemented.
-if(EXISTS ${PROJECT_SOURCE_DIR}/dempnm/Permeability.cpp)
-  set(harness_have_pnm ON)
-endif()
-if(EXISTS ${PROJECT_SOURCE_DIR}/lbm/Permeability.cpp)
-  set(harness_have_lbm ON)
-endif()
-
 add_library(porebench_harness STATIC
   TomlTable.cpp
   SceneReader.cpp
-  FluidRegistry.cpp
+  models/FluidModels.cpp
   Json.cpp
   Output.cpp
   OutputH5.cpp
@@ -28,6 +20,7 @@ add_library(porebench_harness STATIC
   Report.cpp
   Builder.cpp
   Progress.cpp
+  KeyValueTable.cpp
   RunCommand.cpp
   PermeabilityCommand.cpp
   SuiteCommand.cpp
@@ -44,9 +37,7 @@ target_link_libraries(porebench_harness
 target_compile_definitions(porebench_harness PRIVATE
   POREBENCH_GIT_SHA="${POREBENCH_GIT_SHA}"
   POREBENCH_VERSION="${PROJECT_VERSION}"
-  POREBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  POREBENCH_HAVE_PNM_PERMEABILITY=$<BOOL:${harness_have_pnm}>
-  POREBENCH_HAVE_LBM_PERMEABILITY=$<BOOL:${harness_have_lbm}>)
+  POREBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(porebench main.cpp)
 target_link_libraries(porebench PRIVATE porebench_harness porebench_options CLI11::CLI11)

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace harness {
 
@@ -31,10 +32,8 @@ struct PermeabilityCommandOptions {
   std::string axis = "z";
   std::string periodic; // "x,y" or ""
   std::string fluid = "pnm";
-  double resolution = 16.0;   // LBM cells per mean diameter
-  std::string conductance = "thompson_fogler"; // PNM throat law (dempnm::conductanceLawNames())
-  std::string boundary = "bouzidi";            // LBM particle boundary law: ladd | bouzidi
-  std::string collision = "trt";               // LBM collision operator: trt | bgk
+  // KEY=VALUE for the model's permeability keys (`porebench schema`), in the order given.
+  std::vector<std::string> settings;
   double viscosity = 1.8e-5;  // Pa s
   double density = 1.2;       // kg/m^3
   std::filesystem::path json; // empty: print only

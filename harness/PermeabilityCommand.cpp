@@ -1,23 +1,22 @@
 // PermeabilityCommand: `porebench permeability --packing FILE.csv --box x0,y0,z0,x1,y1,z1
-// [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--resolution N] [--json FILE]` (design.md), plus
-// [--conductance NAME] (PNM law) [--boundary ladd|bouzidi] [--collision trt|bgk] (LBM).
-// Reads the packing (dem/PackingIo), poses dem::PermeabilityProblem and hands it to
-// dempnm::computePermeability or lbm::computePermeability; prints and writes the result JSON.
+// [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--set KEY=VALUE ...] [--json FILE]` (design.md);
+// --resolution, --conductance, --boundary and --collision stand for the keys of those names.
+// Reads the packing (dem/PackingIo), poses dem::PermeabilityProblem and hands it with the settings
+// to the model's row of the registry (harness/models/FluidModels.hpp), which reads them with the
+// model's permeability rows; prints and writes the result JSON.
 #include "dem/PackingIo.hpp"
 #include "harness/Commands.hpp"
 #include "harness/Json.hpp"
+#include "harness/KeyValueTable.hpp"
 #include "harness/Output.hpp"
+#include "harness/SceneError.hpp"
+#include "harness/TomlTable.hpp"
+#include "harness/models/FluidModels.hpp"
 
 #include <fmt/format.h>
 
 #include <iostream>
 #include <sstream>
-#if POREBENCH_HAVE_PNM_PERMEABILITY
-#include "dempnm/Permeability.hpp"
-#endif
-#if POREBENCH_HAVE_LBM_PERMEABILITY
-#include "lbm/Permeability.hpp"
-#endif
 
 namespace harness {
 
@@ -69,9 +68,10 @@ dem::Box parseBox(const std::string& text) {
 
 int permeabilityCommand(const PermeabilityCommandOptions& o) {
   dem::PermeabilityProblem problem;
+  const FluidModelRow* model = findFluidModel(o.fluid);
   try {
-    if (o.fluid != "pnm" && o.fluid != "lbm")
-      throw std::invalid_argument("--fluid \"" + o.fluid + "\": allowed: pnm, lbm");
+    if (!model)
+      throw std::invalid_argument("--fluid \"" + o.fluid + "\": no such fluid model in this build");
     if (!(o.viscosity > 0.0) || !(o.density > 0.0))
       throw std::invalid_argument("--viscosity and --density must be positive");
     std::array<bool, 3> periodic{};
@@ -88,31 +88,17 @@ int permeabilityCommand(const PermeabilityCommandOptions& o) {
   applyThreads(o.threads);
   dem::PermeabilityResult r;
   try {
-    if (o.fluid == "pnm") {
-#if POREBENCH_HAVE_PNM_PERMEABILITY
-      dempnm::PnmOptions options;
-      options.conductance = o.conductance;
-      r = dempnm::computePermeability(problem, options);
-#else
-      std::cerr
-          << "error: --fluid pnm: the pore-network permeability (dempnm/Permeability.cpp) is not part of "
-             "this build yet\n";
-      return kExitBadInput;
-#endif
-    } else {
-#if POREBENCH_HAVE_LBM_PERMEABILITY
-      lbm::LbmOptions options;
-      options.resolution = o.resolution;
-      options.boundaryLaw = lbm::boundaryLawFromName(o.boundary);
-      options.collision = lbm::collisionFromName(o.collision);
-      options.threads = o.threads;
-      r = lbm::computePermeability(problem, options);
-#else
-      std::cerr << "error: --fluid lbm: the LBM permeability (lbm/Permeability.cpp) is not part of this "
-                   "build yet\n";
-      return kExitBadInput;
-#endif
-    }
+    const toml::value settings = keyValueTable(o.settings, "--set");
+    const TomlTable table(settings, "--set", "permeability --fluid " + o.fluid);
+    for (const auto& section : model->schema())
+      if (section.title.rfind("porebench permeability", 0) == 0)
+        for (const auto& row : section.rows)
+          table.declare(row.key);
+    table.finish(); // an unknown key stops here, before the run
+    r = model->permeability(problem, TomlParamSource(table), o.threads);
+  } catch (const SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -35,13 +35,13 @@ std::size_t stepsFor(double seconds, double dt) {
 
 int runCommand(const RunCommandOptions& o) {
   const int threads = applyThreads(o.threads);
-  dem::Scene scene;
+  SceneFile file;
   std::unique_ptr<dem::Simulation> sim;
   try {
     SceneReadOptions readOptions;
     readOptions.fluidOverride = o.fluid;
-    scene = readScene(o.scene, readOptions);
-    sim = buildSimulation(scene, BuildOptions{o.threads});
+    file = readSceneFile(o.scene, readOptions);
+    sim = buildSimulation(file.scene, BuildOptions{o.threads});
   } catch (const SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
@@ -57,9 +57,9 @@ int runCommand(const RunCommandOptions& o) {
   double settleWall = 0.0;
   std::string fluid;
   try {
-    if (scene.settling) {
+    if (file.settling) {
       const Stopwatch settleClock;
-      const std::size_t n = stepsFor(scene.settling->duration, sim->timeStep());
+      const std::size_t n = stepsFor(file.settling->duration, sim->timeStep());
       Progress progress("settling", n);
       for (std::size_t k = 1; k <= n; ++k) {
         sim->step();
@@ -69,7 +69,7 @@ int runCommand(const RunCommandOptions& o) {
       progress.finish();
       settleWall = settleClock.wallSeconds();
     }
-    fluid = attachFluidModel(scene, *sim);
+    fluid = attachFluidModel(file, *sim);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << o.scene.string() << ": the fluid model rejects this scene: " << e.what()
               << "\n";
@@ -79,11 +79,12 @@ int runCommand(const RunCommandOptions& o) {
     return kExitRunFailed;
   }
 
+  const dem::Scene& scene = file.scene;
   try {
     fs::create_directories(outDir);
     const double dt = sim->timeStep();
     std::unique_ptr<ParticleResultWriter> writer;
-    if (scene.output.hdf5) {
+    if (file.output.hdf5) {
       writer = std::make_unique<ParticleResultWriter>(outDir, scene);
       writer->sample(*sim);
     }
@@ -103,7 +104,7 @@ int runCommand(const RunCommandOptions& o) {
     const double runWall = runClock.wallSeconds();
     if (writer)
       writer->finish();
-    if (scene.output.csv)
+    if (file.output.csv)
       writeParticlesCsv(outDir / "particles.csv", *sim);
 
     CaseResult c;
@@ -112,7 +113,7 @@ int runCommand(const RunCommandOptions& o) {
     c.params = {{"particles", static_cast<double>(sim->size())},
                 {"time_step_s", dt},
                 {"duration_s", scene.run.duration},
-                {"settle_time_s", scene.settling ? scene.settling->duration : 0.0},
+                {"settle_time_s", file.settling ? file.settling->duration : 0.0},
                 {"steps", static_cast<double>(n)}};
     c.metrics = {{"kinetic_energy_j", sim->kineticEnergy()},
                  {"contacts", static_cast<double>(sim->contactCount())},

@@ -1,9 +1,9 @@
 // SceneReader: see SceneReader.hpp; the schema is documented in cases/README.md.
 #include "harness/SceneReader.hpp"
 
+#include "dem/Effects.hpp"
 #include "dem/PackingGenerator.hpp"
 #include "dem/PackingIo.hpp"
-#include "harness/FluidRegistry.hpp"
 #include "harness/TomlTable.hpp"
 
 #include <fmt/format.h>
@@ -23,6 +23,47 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kSources = {"list", "csv", "lattice", "random", "deposition"};
+
+const dem::ParamTable<ReaderChecks>& readerCheckParams() {
+  static const dem::ParamTable<ReaderChecks> table{{
+      {.key = "overlap_tolerance",
+       .field = dem::field<&ReaderChecks::overlapTolerance>(),
+       .range = dem::ParamRange::closed(0.0, 0.5),
+       .unit = "-",
+       .doc = "largest initial overlap of two particles / smaller radius"},
+  }};
+  return table;
+}
+
+const dem::ParamTable<OutputSettings>& outputParams() {
+  static const dem::ParamTable<OutputSettings> table{{
+      {.key = "hdf5",
+       .field = dem::field<&OutputSettings::hdf5>(),
+       .doc = "write result.h5 + result.xdmf (particles at every sample)"},
+      {.key = "csv", .field = dem::field<&OutputSettings::csv>(), .doc = "write particles.csv (final state)"},
+  }};
+  return table;
+}
+
+const dem::ParamTable<FluidChoice>& fluidParams() {
+  static const dem::ParamTable<FluidChoice> table{{
+      {.key = "model",
+       .field = dem::field<&FluidChoice::model>(),
+       .choices = fluidModelNames(),
+       .doc = "the fluid model; its own table ([pnm], [lbm]) holds its parameters"},
+      {.key = "viscosity",
+       .field = dem::field<&FluidChoice::viscosity>(),
+       .range = dem::ParamRange::positive(),
+       .unit = "Pa s",
+       .doc = "dynamic viscosity (required with a model)"},
+      {.key = "density",
+       .field = dem::field<&FluidChoice::density>(),
+       .range = dem::ParamRange::positive(),
+       .unit = "kg/m^3",
+       .doc = "fluid density (required with a model)"},
+  }};
+  return table;
+}
 const std::vector<std::string> kAxes = {"x", "y", "z"};
 
 // Where each particle came from, for messages about it.
@@ -38,7 +79,7 @@ public:
   Reader(std::string file, fs::path baseDir, SceneReadOptions options)
       : file_(std::move(file)), baseDir_(std::move(baseDir)), options_(std::move(options)) {}
 
-  dem::Scene read(const toml::value& rootValue, const std::string& text) {
+  SceneFile read(const toml::value& rootValue, const std::string& text) {
     scene_.sourcePath = file_;
     scene_.sourceText = text;
     if (!rootValue.is_table())
@@ -46,10 +87,10 @@ public:
     const TomlTable root(rootValue, file_, "");
     for (const char* key : {"effects", "domain", "materials", "particles", "walls", "fluid", "run", "output"})
       root.declare(key);
-    for (const auto& effect : knownEffects())
+    for (const auto& effect : dem::effectNames())
       root.declare(effect);
-    for (const auto& entry : fluidModels())
-      root.declare(entry.name);
+    for (const auto& model : fluidModels())
+      root.declare(model.name);
     root.finish();
 
     readDomain(root);
@@ -61,7 +102,8 @@ public:
     readRun(root);
     readOutput(root);
     checkParticles();
-    return std::move(scene_);
+    result_.scene = std::move(scene_);
+    return std::move(result_);
   }
 
 private:
@@ -77,78 +119,52 @@ private:
 
   void readDomain(const TomlTable& root) {
     const TomlTable t = requiredTable(root, "domain", "keys lo, hi, periodic");
-    scene_.domain.box.lo = t.vec3("lo");
-    scene_.domain.box.hi = t.vec3("hi");
-    for (int k = 0; k < 3; ++k)
-      if (!(scene_.domain.box.hi[k] > scene_.domain.box.lo[k]))
-        t.fail("hi", fmt::format("hi.{0} = {1:g} must be greater than lo.{0} = {2:g}", kAxes[k],
-                                 scene_.domain.box.hi[k], scene_.domain.box.lo[k]));
-    if (t.has("periodic"))
-      for (const auto& axis : t.stringList("periodic", kAxes))
-        scene_.domain.periodic[std::find(kAxes.begin(), kAxes.end(), axis) - kAxes.begin()] = true;
-    else
-      t.declare("periodic");
-    overlapTolerance_ = t.numberOr("overlap_tolerance", 0.01, NumberRange::closed(0.0, 0.5));
+    const TomlParamSource source(t);
+    dem::readParams(dem::domainParams(), source, scene_.domain);
+    dem::readParams(readerCheckParams(), source, checks_);
+    overlapTolerance_ = checks_.overlapTolerance;
     t.finish();
   }
 
+  // The effect table (dem/Effects.hpp): each listed effect is built from its table; a table or a
+  // material key of an effect that is not listed names the effect to add.
   void readEffects(const TomlTable& root) {
-    effects_ = root.stringList("effects", knownEffects());
-    for (const auto& name : knownEffects()) {
-      auto table = root.optTable(name);
-      if (table && !active(name))
-        throw SceneError(file_, table->line(), name, "",
-                         "parameters given for effect \"" + name +
+    effects_ = root.stringList("effects", dem::effectNames());
+    for (const auto& effect : dem::effectTable()) {
+      auto table = root.optTable(effect.name);
+      if (table && !active(effect.name))
+        throw SceneError(file_, table->line(), effect.name, "",
+                         "parameters given for effect \"" + effect.name +
                              "\", which is not listed; enable it: effects = [" + joinQuoted(effects_) +
-                             (effects_.empty() ? "" : ", ") + "\"" + name + "\"], or remove the table");
-      if (!active(name)) {
-        if (table)
-          table->finish();
+                             (effects_.empty() ? "" : ", ") + "\"" + effect.name +
+                             "\"], or remove the table");
+      if (!active(effect.name))
         continue;
-      }
-      dem::Effects& e = scene_.effects;
-      if (name == "gravity") {
-        e.gravity = dem::GravityEffect{};
-        if (table)
-          e.gravity->acceleration = table->optVec3("acceleration").value_or(e.gravity->acceleration);
-      } else if (name == "hertz_mindlin") {
-        e.hertzMindlin = dem::HertzMindlinEffect{};
-      } else if (name == "sliding_friction") {
-        e.slidingFriction = dem::SlidingFrictionEffect{};
-      } else if (name == "rolling_friction") {
-        e.rollingFriction = dem::RollingFrictionEffect{};
-      } else if (name == "van_der_waals") {
-        if (!table)
-          root.fail("", "effect \"van_der_waals\" is listed but its table [van_der_waals] is missing "
-                        "(keys hamaker, min_separation, cutoff)");
-        dem::VanDerWaalsEffect v;
-        v.hamaker = table->number("hamaker", NumberRange::positive());
-        v.minSeparation = table->numberOr("min_separation", v.minSeparation, NumberRange::positive());
-        v.cutoff = table->numberOr("cutoff", v.cutoff, NumberRange::positive());
-        if (!(v.cutoff > v.minSeparation))
-          table->fail("cutoff", fmt::format("{:g} m must be greater than min_separation = {:g} m", v.cutoff,
-                                            v.minSeparation));
-        e.vanDerWaals = v;
-      }
-      if (table)
+      if (effect.table == dem::EffectTable::Required && !table)
+        root.fail("", "effect \"" + effect.name + "\" is listed but its table [" + effect.name +
+                          "] is missing (keys " + tableKeys(effect) + ")");
+      if (table && effect.table == dem::EffectTable::None)
+        table->fail("", "effect \"" + effect.name + "\" takes no table; remove [" + effect.name + "]");
+      if (table) {
+        const TomlParamSource source(*table);
+        effect.activate(scene_.effects, &source);
         table->finish();
+      } else {
+        effect.activate(scene_.effects, nullptr);
+      }
     }
-    for (const char* needsContact : {"sliding_friction", "rolling_friction", "van_der_waals"})
-      if (active(needsContact) && !active("hertz_mindlin"))
-        root.fail("effects", std::string("effect \"") + needsContact +
-                                 "\" acts through the contact model; add \"hertz_mindlin\" to effects");
+    for (const auto& effect : dem::effectTable())
+      for (const auto& needed : effect.needs)
+        if (active(effect.name) && !active(needed))
+          root.fail("effects", "effect \"" + effect.name + "\" acts through the contact model; add \"" +
+                                   needed + "\" to effects");
   }
 
-  // A material key that belongs to an effect: required when the effect is listed, an error
-  // naming the effect when it is not.
-  double effectParameter(const TomlTable& t, const std::string& key, const std::string& effect,
-                         const NumberRange& range) const {
-    if (active(effect))
-      return t.number(key, range);
-    if (t.has(key))
-      t.fail(key, "is a parameter of effect \"" + effect + "\", which is not listed; add \"" + effect +
-                      "\" to effects or remove " + key);
-    return 0.0;
+  static std::string tableKeys(const dem::EffectRow& effect) {
+    std::string keys;
+    for (const auto& row : effect.tableDocs())
+      keys += (keys.empty() ? "" : ", ") + row.key;
+    return keys;
   }
 
   void readMaterials(const TomlTable& root) {
@@ -157,19 +173,20 @@ private:
       root.fail("",
                 "missing [[materials]] (at least one material: name, density, young_modulus, poisson_ratio)");
     for (const auto& t : tables) {
+      const TomlParamSource source(t);
       dem::Material m;
-      m.name = t.string("name");
+      dem::readParams(dem::materialParams(), source, m);
       for (const auto& other : scene_.materials)
         if (other.name == m.name)
           t.fail("name", "material \"" + m.name + "\" is defined twice");
-      m.density = t.number("density", NumberRange::positive());
-      m.youngModulus = t.number("young_modulus", NumberRange::positive());
-      m.poissonRatio = t.number("poisson_ratio", NumberRange::open(0.0, 0.5));
-      m.restitution = effectParameter(t, "restitution", "hertz_mindlin", NumberRange::openClosed(0.0, 1.0));
-      m.slidingFriction =
-          effectParameter(t, "sliding_friction", "sliding_friction", NumberRange::nonNegative());
-      m.rollingFriction =
-          effectParameter(t, "rolling_friction", "rolling_friction", NumberRange::nonNegative());
+      for (const auto& effect : dem::effectTable()) {
+        if (active(effect.name)) {
+          dem::readParams(effect.materialKeys, source, m);
+        } else if (const auto key = dem::firstPresentKey(effect.materialKeys, source)) {
+          t.fail(*key, "is a parameter of effect \"" + effect.name + "\", which is not listed; add \"" +
+                           effect.name + "\" to effects or remove " + *key);
+        }
+      }
       t.finish();
       scene_.materials.push_back(m);
     }
@@ -400,71 +417,64 @@ private:
       t.fail("solid_fraction", e.what());
     }
     if (settle > 0.0) {
-      if (scene_.settling)
+      if (result_.settling)
         t.fail("settle_time", "only one deposition source may have a settling stage");
-      scene_.settling = dem::SettlingStage{settle};
+      result_.settling = SettlingStage{settle};
     }
   }
 
+  // [fluid] names the model; the model's own table is read by its row of the registry
+  // (harness/models/FluidModels.hpp). Every model table present is read, so a scene with [pnm] and
+  // [lbm] is checked whole, whichever `--fluid` picks.
   void readFluid(const TomlTable& root) {
     const auto table = root.optTable("fluid");
-    const std::vector<std::string> allowed = fluidModelNames();
-    std::string model = "none";
+    FluidChoice choice;
     if (table)
-      model = table->optString("model", allowed).value_or("none");
+      dem::readParams(fluidParams(), TomlParamSource(*table), choice);
     if (options_.fluidOverride) {
-      model = *options_.fluidOverride;
-      if (std::find(allowed.begin(), allowed.end(), model) == allowed.end())
+      const std::vector<std::string> allowed = fluidModelNames();
+      if (std::find(allowed.begin(), allowed.end(), *options_.fluidOverride) == allowed.end())
         throw SceneError(file_, table ? table->line("model") : 1, "fluid", "model",
-                         "--fluid " + model +
+                         "--fluid " + *options_.fluidOverride +
                              ": no such fluid model in this build; allowed: " + joinQuoted(allowed));
+      choice.model = *options_.fluidOverride;
     }
-    // Validate every registered model table present, so a scene with [pnm] and [lbm] is checked whole.
-    for (const auto& entry : fluidModels()) {
-      auto modelTable = root.optTable(entry.name);
-      if (entry.name != model && !modelTable)
+    for (const auto& model : fluidModels()) {
+      auto modelTable = root.optTable(model.name);
+      if (model.name != choice.model && !modelTable)
         continue;
-      dem::FluidSettings settings;
-      settings.model = entry.name;
-      if (entry.name == model) {
+      if (model.name == choice.model) {
         if (!table)
-          root.fail("", "fluid model \"" + model + "\" needs a [fluid] table (viscosity, density)");
-        settings.viscosity = table->number("viscosity", NumberRange::positive());
-        settings.density = table->number("density", NumberRange::positive());
+          root.fail("", "fluid model \"" + choice.model + "\" needs a [fluid] table (viscosity, density)");
+        table->number("viscosity", NumberRange::positive());
+        table->number("density", NumberRange::positive());
       }
-
       if (!modelTable)
-        root.fail("", "fluid model \"" + model + "\" needs its table [" + model + "]; see cases/README.md");
-      entry.read(*modelTable, settings);
+        root.fail("", "fluid model \"" + choice.model + "\" needs its table [" + choice.model +
+                          "]; see cases/README.md");
+      std::any config = model.coupledDefaults();
+      model.readCoupled(TomlParamSource(*modelTable), config);
       modelTable->finish();
-      if (entry.name == model)
-        scene_.fluid = settings;
+      if (model.name == choice.model)
+        choice.config = std::move(config);
     }
-    if (table) {
-      for (const char* key : {"viscosity", "density"})
-        table->optNumber(key, NumberRange::positive());
+    if (table)
       table->finish();
-    }
+    if (choice.model != "none")
+      result_.fluid = std::move(choice);
   }
 
   void readRun(const TomlTable& root) {
     const TomlTable t = requiredTable(root, "run", "duration and rayleigh_fraction or time_step");
-    scene_.run.duration = t.number("duration", NumberRange::positive());
-    scene_.run.rayleighFraction = t.optNumber("rayleigh_fraction", NumberRange::openClosed(0.0, 1.0));
-    scene_.run.timeStep = t.optNumber("time_step", NumberRange::positive());
-    if (scene_.run.rayleighFraction && scene_.run.timeStep)
-      t.fail("time_step", "give rayleigh_fraction or time_step, not both");
-    if (!scene_.run.rayleighFraction && !scene_.run.timeStep)
-      t.fail("",
-             "missing key rayleigh_fraction (fraction of the Rayleigh step, 0 < f <= 1) or time_step (s)");
+    dem::readParams(dem::runParams(), TomlParamSource(t), scene_.run);
     t.finish();
   }
 
   void readOutput(const TomlTable& root) {
     if (auto t = root.optTable("output")) {
-      scene_.run.outputInterval = t->numberOr("interval", 0.0, NumberRange::nonNegative());
-      scene_.output.hdf5 = t->booleanOr("hdf5", true);
-      scene_.output.csv = t->booleanOr("csv", true);
+      const TomlParamSource source(*t);
+      dem::readParams(dem::outputIntervalParams(), source, scene_.run);
+      dem::readParams(outputParams(), source, result_.output);
       t->finish();
     }
   }
@@ -569,7 +579,9 @@ private:
   std::string file_;
   fs::path baseDir_;
   SceneReadOptions options_;
+  SceneFile result_;
   dem::Scene scene_;
+  ReaderChecks checks_;
   std::vector<std::string> effects_;
   double overlapTolerance_ = 0.01;
   std::vector<Origin> origins_;
@@ -579,14 +591,8 @@ private:
 
 } // namespace
 
-const std::vector<std::string>& knownEffects() {
-  static const std::vector<std::string> names = {"gravity", "hertz_mindlin", "sliding_friction",
-                                                 "rolling_friction", "van_der_waals"};
-  return names;
-}
-
-dem::Scene parseScene(const std::string& text, const std::string& sourceName, const fs::path& baseDir,
-                      const SceneReadOptions& options) {
+SceneFile parseSceneFile(const std::string& text, const std::string& sourceName, const fs::path& baseDir,
+                         const SceneReadOptions& options) {
   toml::value root;
   try {
     std::istringstream in(text);
@@ -598,13 +604,70 @@ dem::Scene parseScene(const std::string& text, const std::string& sourceName, co
   return Reader(sourceName, baseDir, options).read(root, text);
 }
 
-dem::Scene readScene(const fs::path& file, const SceneReadOptions& options) {
+SceneFile readSceneFile(const fs::path& file, const SceneReadOptions& options) {
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw SceneError(file.string(), 0, "", "", "cannot open the scene file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseScene(text.str(), file.string(), file.parent_path(), options);
+  return parseSceneFile(text.str(), file.string(), file.parent_path(), options);
+}
+
+dem::Scene parseScene(const std::string& text, const std::string& sourceName, const fs::path& baseDir,
+                      const SceneReadOptions& options) {
+  return parseSceneFile(text, sourceName, baseDir, options).scene;
+}
+
+dem::Scene readScene(const fs::path& file, const SceneReadOptions& options) {
+  return readSceneFile(file, options).scene;
+}
+
+std::vector<ParamSection> sceneSchema() {
+  auto concat = [](std::vector<dem::ParamDoc> a, const std::vector<dem::ParamDoc>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  std::vector<ParamSection> sections;
+  sections.push_back(
+      {"[domain]", "required",
+       concat(dem::describeParams(dem::domainParams()), dem::describeParams(readerCheckParams()))});
+  sections.push_back({"[[materials]]", "at least one; particles and walls name it",
+                      dem::describeParams(dem::materialParams())});
+  for (const auto& effect : dem::effectTable()) {
+    if (!effect.materialKeys.rows.empty())
+      sections.push_back({"[[materials]] with effect " + effect.name,
+                          "required on every material when listed",
+                          dem::describeParams(effect.materialKeys)});
+    if (effect.tableDocs)
+      sections.push_back({"[" + effect.name + "]",
+                          effect.table == dem::EffectTable::Required ? "required when the effect is listed"
+                                                                     : "optional, with the effect listed",
+                          effect.tableDocs()});
+  }
+  sections.push_back({"[run]", "required", dem::describeParams(dem::runParams())});
+  sections.push_back(
+      {"[output]", "optional",
+       concat(dem::describeParams(dem::outputIntervalParams()), dem::describeParams(outputParams()))});
+  sections.push_back({"[fluid]", "optional; absent or model = \"none\": no fluid model",
+                      dem::describeParams(fluidParams())});
+  for (const auto& model : fluidModels())
+    for (auto& section : model.schema())
+      sections.push_back(std::move(section));
+  return sections;
+}
+
+std::string sceneSchemaMarkdown() {
+  std::string s = "Effects (`effects = [...]`; a table or material key of an effect that is not listed is an "
+                  "error):\n\n| effect | what | needs | source |\n|---|---|---|---|\n";
+  for (const auto& effect : dem::effectTable()) {
+    std::string needs;
+    for (const auto& n : effect.needs)
+      needs += (needs.empty() ? "`" : ", `") + n + "`";
+    s += "| `" + effect.name + "` | " + effect.doc + " | " + needs + " | " + effect.citation + " |\n";
+  }
+  for (const auto& section : sceneSchema())
+    s += "\n### `" + section.title + "`\n\n" + section.note + ".\n\n" + dem::paramMarkdownTable(section.rows);
+  return s;
 }
 
 } // namespace harness

@@ -40,28 +40,6 @@ std::string shortNumber(double v) {
 
 } // namespace
 
-bool NumberRange::contains(double v) const {
-  if (!std::isfinite(v))
-    return false;
-  if (lo && (loOpen ? v <= *lo : v < *lo))
-    return false;
-  if (hi && (hiOpen ? v >= *hi : v > *hi))
-    return false;
-  return true;
-}
-
-std::string NumberRange::describe(const std::string& key) const {
-  if (!lo && !hi)
-    return "any finite number";
-  std::string s;
-  if (lo)
-    s += shortNumber(*lo) + (loOpen ? " < " : " <= ");
-  s += key;
-  if (hi)
-    s += std::string(hiOpen ? " < " : " <= ") + shortNumber(*hi);
-  return s;
-}
-
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j)
@@ -330,6 +308,36 @@ void TomlTable::finish() const {
   const std::string near = closestMatch(unknown.front(), valid);
   fail(unknown.front(), "unknown key" + (near.empty() ? "" : " (did you mean " + near + "?)") +
                             "; valid keys here: " + joinQuoted(valid));
+}
+
+bool TomlParamSource::has(const std::string& key) const {
+  table_.declare(key);
+  return table_.has(key);
+}
+double TomlParamSource::number(const std::string& key, const dem::ParamRange& range) const {
+  return table_.number(key, range);
+}
+long long TomlParamSource::integer(const std::string& key, long long lo, long long hi) const {
+  return table_.integer(key, lo, hi);
+}
+bool TomlParamSource::boolean(const std::string& key) const {
+  return table_.booleanOr(key, false);
+}
+std::string TomlParamSource::text(const std::string& key, const std::vector<std::string>& allowed) const {
+  return table_.string(key, allowed);
+}
+std::vector<std::string> TomlParamSource::textList(const std::string& key,
+                                                   const std::vector<std::string>& allowed) const {
+  return table_.stringList(key, allowed);
+}
+dem::Vec3 TomlParamSource::vector3(const std::string& key) const {
+  return table_.vec3(key);
+}
+void TomlParamSource::fail(const std::string& key, const std::string& problem) const {
+  table_.fail(key, problem);
+}
+void TomlParamSource::missing(const std::string& key, const std::string& what) const {
+  table_.missing(key, what);
 }
 
 } // namespace harness

@@ -2,9 +2,11 @@
 // declares its key as valid, checks type and range, and on failure throws a SceneError naming
 // the file, the line, this table and the key with what is allowed. finish() rejects every key
 // that no accessor declared and suggests the closest declared one ("did you mean ...").
-// Used only by harness/SceneReader.cpp and by fluid-model table parsers (harness/FluidRegistry).
+// Used by harness/SceneReader.cpp; TomlParamSource lets the parameter tables of the modules
+// (dem/Params.hpp) read a TomlTable.
 #pragma once
 
+#include "dem/Params.hpp"
 #include "dem/Vec3.hpp"
 
 #include <toml.hpp>
@@ -16,20 +18,8 @@
 
 namespace harness {
 
-// Allowed interval of a number; open or closed at each end, unbounded where not set.
-struct NumberRange {
-  std::optional<double> lo, hi;
-  bool loOpen = false, hiOpen = false;
-
-  static NumberRange any() { return {}; }
-  static NumberRange positive() { return {0.0, std::nullopt, true, false}; }
-  static NumberRange nonNegative() { return {0.0, std::nullopt, false, false}; }
-  static NumberRange open(double lo, double hi) { return {lo, hi, true, true}; }
-  static NumberRange closed(double lo, double hi) { return {lo, hi, false, false}; }
-  static NumberRange openClosed(double lo, double hi) { return {lo, hi, true, false}; }
-  bool contains(double v) const;
-  std::string describe(const std::string& key) const; // e.g. "0 < poisson_ratio < 0.5"
-};
+// Allowed interval of a number (dem/Params.hpp).
+using NumberRange = dem::ParamRange;
 
 // Levenshtein distance, and the closest of `candidates` to `word` (empty if none is close).
 std::size_t editDistance(const std::string& a, const std::string& b);
@@ -82,6 +72,25 @@ private:
   std::string file_;
   std::string name_;
   mutable std::set<std::string> known_;
+};
+
+// A TomlTable as the dem::ParamSource the parameter tables read (dem/Params.hpp).
+class TomlParamSource : public dem::ParamSource {
+public:
+  explicit TomlParamSource(const TomlTable& table) : table_(table) {}
+  bool has(const std::string& key) const override;
+  double number(const std::string& key, const dem::ParamRange& range) const override;
+  long long integer(const std::string& key, long long lo, long long hi) const override;
+  bool boolean(const std::string& key) const override;
+  std::string text(const std::string& key, const std::vector<std::string>& allowed) const override;
+  std::vector<std::string> textList(const std::string& key,
+                                    const std::vector<std::string>& allowed) const override;
+  dem::Vec3 vector3(const std::string& key) const override;
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const override;
+  [[noreturn]] void missing(const std::string& key, const std::string& what) const override;
+
+private:
+  const TomlTable& table_;
 };
 
 } // namespace harness

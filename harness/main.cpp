@@ -7,16 +7,35 @@
 //   build/release/harness/porebench suite all --quick
 //   build/release/harness/porebench permeability --packing bed.csv --box 0,0,0,0.01,0.01,0.01 --periodic x,y
 //        --axis z --fluid pnm --json k.json
+//   build/release/harness/porebench permeability ... --fluid lbm --set resolution=24 --set boundary=ladd
+//   build/release/harness/porebench schema                       (every scene key: type, default, range,
+//   unit)
 // Exit codes: 0 ok, 1 the run failed, 2 bad input (nothing written), 4 --strict and a case failed.
 #include "harness/Commands.hpp"
-#include "harness/FluidRegistry.hpp"
 #include "harness/Output.hpp"
+#include "harness/SceneReader.hpp"
 #include "harness/Suite.hpp"
 
 #include <CLI/CLI.hpp>
 #include <H5Cpp.h>
 
 #include <iostream>
+
+namespace {
+
+// "--resolution": the help of the key's row in the permeability section of `model`, with its default.
+std::string keyHelp(const std::string& model, const std::string& key) {
+  for (const auto& section : harness::findFluidModel(model)->schema())
+    if (section.title.rfind("porebench permeability", 0) == 0)
+      for (const auto& row : section.rows)
+        if (row.key == key)
+          return row.doc + (row.unit.empty() || row.unit == "-" ? "" : " (" + row.unit + ")") + "; default " +
+                 row.defaultValue + (row.allowed.empty() ? "" : "; allowed: " + row.allowed) +
+                 "; same as --set " + key + "=VALUE";
+  return key;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
   H5::Exception::dontPrint();
@@ -36,7 +55,11 @@ int main(int argc, char** argv) {
       app.add_subcommand("run", "run one scene (TOML, see cases/README.md); writes DIR/summary.json, "
                                 "result.h5 + result.xdmf, particles.csv");
   runCmd->add_option("scene", run.scene, "scene file SCENE.toml")->required()->check(CLI::ExistingFile);
-  runCmd->add_option("--fluid", runFluid, "fluid model, replacing the scene's [fluid] model (pnm|lbm)");
+  std::string fluidNames;
+  for (const auto& name : harness::fluidModelNames())
+    fluidNames += (fluidNames.empty() ? "" : "|") + name;
+  runCmd->add_option("--fluid", runFluid,
+                     "fluid model, replacing the scene's [fluid] model (" + fluidNames + ")");
   runCmd->add_option("--out", run.outDir, "output folder (default out/<scene name>)");
   runCmd->add_option("--threads", run.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -52,14 +75,23 @@ int main(int argc, char** argv) {
   permCmd->add_option("--axis", perm.axis, "flow axis")->check(CLI::IsMember({"x", "y", "z"}));
   permCmd->add_option("--periodic", perm.periodic, "periodic axes, e.g. x,y (default none)");
   permCmd->add_option("--fluid", perm.fluid, "method")->check(CLI::IsMember({"pnm", "lbm"}));
-  permCmd->add_option("--resolution", perm.resolution, "LBM cells per mean sphere diameter")
-      ->check(CLI::PositiveNumber);
-  permCmd->add_option("--conductance", perm.conductance,
-                      "PNM throat conductance law (thompson_fogler, chareyre_hydraulic_radius)");
-  permCmd->add_option("--boundary", perm.boundary, "LBM particle boundary law")
-      ->check(CLI::IsMember({"ladd", "bouzidi"}));
-  permCmd->add_option("--collision", perm.collision, "LBM collision operator")
-      ->check(CLI::IsMember({"trt", "bgk"}));
+  auto setting = [&perm](const std::string& key) {
+    return [&perm, key](const std::string& value) { perm.settings.push_back(key + "=" + value); };
+  };
+  permCmd->add_option_function<std::string>("--resolution", setting("resolution"),
+                                            "LBM: " + keyHelp("lbm", "resolution"));
+  permCmd->add_option_function<std::string>("--conductance", setting("conductance"),
+                                            "PNM: " + keyHelp("pnm", "conductance"));
+  permCmd->add_option_function<std::string>("--boundary", setting("boundary"),
+                                            "LBM: " + keyHelp("lbm", "boundary"));
+  permCmd->add_option_function<std::string>("--collision", setting("collision"),
+                                            "LBM: " + keyHelp("lbm", "collision"));
+  permCmd->add_option_function<std::vector<std::string>>(
+      "--set",
+      [&perm](const std::vector<std::string>& values) {
+        perm.settings.insert(perm.settings.end(), values.begin(), values.end());
+      },
+      "KEY=VALUE: a permeability key of the model (repeatable; `porebench schema` lists them)");
   permCmd->add_option("--viscosity", perm.viscosity, "fluid dynamic viscosity (Pa s)")
       ->check(CLI::PositiveNumber);
   permCmd->add_option("--density", perm.density, "fluid density (kg/m^3)")->check(CLI::PositiveNumber);
@@ -79,6 +111,10 @@ int main(int argc, char** argv) {
   suiteCmd->add_option("--out", suite.outDir, "output folder (default report-<name>)");
   suiteCmd->add_option("--threads", suite.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
   suiteCmd->add_flag("--strict", suite.strict, "exit with code 4 if any case fails");
+
+  auto* schemaCmd = app.add_subcommand(
+      "schema", "print every scene key and permeability setting (type, default, allowed, unit, meaning) as "
+                "Markdown; the schema tables of cases/README.md are this output");
 
   try {
     app.parse(argc, argv);
@@ -100,6 +136,10 @@ int main(int argc, char** argv) {
   }
   if (permCmd->parsed())
     return harness::permeabilityCommand(perm);
+  if (schemaCmd->parsed()) {
+    std::cout << harness::sceneSchemaMarkdown();
+    return harness::kExitOk;
+  }
   suite.commandLine = commandLine;
   return harness::suiteCommand(suite);
 }

@@ -1,6 +1,7 @@
 // Scene reader: every class of bad input throws SceneError naming file, line, table and key
 // and what is allowed (issue 2, item 2); a good scene reads into the expected SI values.
 #include "harness/SceneReader.hpp"
+#include "lbm/LbmFluidModel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -101,7 +102,7 @@ TEST(SceneReader, ReadsGoodScene) {
   EXPECT_DOUBLE_EQ(*scene.run.rayleighFraction, 0.2);
   EXPECT_FALSE(scene.run.timeStep);
   EXPECT_DOUBLE_EQ(scene.run.outputInterval, 0.001);
-  EXPECT_FALSE(scene.fluid);
+  EXPECT_FALSE(harness::parseSceneFile(kGood, "scene.toml", ".").fluid);
   EXPECT_EQ(scene.sourceText, kGood);
 }
 
@@ -286,14 +287,16 @@ TEST(SceneReader, FluidModelTableKeysAreChecked) {
 TEST(SceneReader, FluidOverrideSelectsTheModel) {
   const auto text = kGood + "\n[fluid]\nviscosity = 1.8e-5\ndensity = 1.2\n[lbm]\nexpected_speed = 0.01\n"
                             "resolution = 8\n";
-  EXPECT_FALSE(harness::parseScene(text, "scene.toml", ".").fluid);
+  EXPECT_FALSE(harness::parseSceneFile(text, "scene.toml", ".").fluid);
   harness::SceneReadOptions options;
   options.fluidOverride = "lbm";
-  const dem::Scene scene = harness::parseScene(text, "scene.toml", ".", options);
-  ASSERT_TRUE(scene.fluid);
-  EXPECT_EQ(scene.fluid->model, "lbm");
-  EXPECT_DOUBLE_EQ(scene.fluid->parameters.at("resolution"), 8.0);
-  EXPECT_DOUBLE_EQ(scene.fluid->viscosity, 1.8e-5);
+  const harness::SceneFile file = harness::parseSceneFile(text, "scene.toml", ".", options);
+  ASSERT_TRUE(file.fluid);
+  EXPECT_EQ(file.fluid->model, "lbm");
+  const auto& config = std::any_cast<const lbm::LbmFluidConfig&>(file.fluid->config);
+  EXPECT_DOUBLE_EQ(config.options.resolution, 8.0);
+  EXPECT_DOUBLE_EQ(config.expectedSpeed, 0.01);
+  EXPECT_DOUBLE_EQ(file.fluid->viscosity, 1.8e-5);
 }
 
 } // namespace
@@ -319,9 +322,10 @@ time_step = 1e-5
 TEST(SceneReader, DepositionSourceInsertsLooselyAndSetsSettling) {
   const auto text = kSources + "[[particles]]\nsource = \"deposition\"\nradius = 5e-4\ncount = 100\n"
                                "solid_fraction = 0.2\nseed = 3\nsettle_time = 0.05\n";
-  const dem::Scene scene = harness::parseScene(text, "scene.toml", ".");
-  ASSERT_TRUE(scene.settling);
-  EXPECT_DOUBLE_EQ(scene.settling->duration, 0.05);
+  const harness::SceneFile file = harness::parseSceneFile(text, "scene.toml", ".");
+  const dem::Scene& scene = file.scene;
+  ASSERT_TRUE(file.settling);
+  EXPECT_DOUBLE_EQ(file.settling->duration, 0.05);
   // The insertion layer is sized for 100 spheres at solid fraction 0.2: the generator fills it
   // to that fraction, so the count is 100 up to rounding of the layer.
   EXPECT_NEAR(static_cast<double>(scene.particles.size()), 100.0, 3.0);

@@ -1,0 +1,104 @@
+// dempnm/Params: see Params.hpp.
+#include "dempnm/Params.hpp"
+
+namespace dempnm {
+
+using dem::field;
+using dem::ParamRange;
+
+const dem::ParamTable<PnmOptions>& networkParams() {
+  static const dem::ParamTable<PnmOptions> table{{
+      {.key = "conductance",
+       .field = field<&PnmOptions::conductance>(),
+       .choices = conductanceLawNames(),
+       .doc = "throat conductance law (dempnm/Conductance.hpp)",
+       .citation = "paper Eq. 5; Chareyre et al. 2012"},
+      {.key = "inertial",
+       .field = field<&PnmOptions::inertial>(),
+       .doc = "add the inertial throat term rho L U^2 / (2 D*)",
+       .citation = "paper Eq. 5"},
+      {.key = "nonlinear_tolerance",
+       .field = field<&PnmOptions::nonlinearTolerance>(),
+       .range = ParamRange::positive(),
+       .unit = "-",
+       .doc = "inertial law: stop when max pore mass residual <= tolerance x total flow"},
+      {.key = "max_nonlinear_iterations",
+       .field = field<&PnmOptions::maxNonlinearIterations>(),
+       .range = ParamRange::atLeast(1),
+       .unit = "-",
+       .doc = "inertial law: iteration limit"},
+      {.key = "min_throat_length_factor",
+       .field = field<&PnmOptions::minThroatLengthFactor>(),
+       .range = ParamRange::positive(),
+       .unit = "-",
+       .doc = "throat length floor as a fraction of the mean radius",
+       .citation = "Chareyre's minPermLength"},
+      {.key = "wall_radius_factor",
+       .field = field<&PnmOptions::wallRadiusFactor>(),
+       .range = ParamRange::above(1.0),
+       .unit = "-",
+       .doc = "radius of the wall spheres as a multiple of the box diagonal",
+       .citation = "Chareyre et al. 2012"},
+      {.key = "ghost_margin_diameters",
+       .field = field<&PnmOptions::ghostMarginDiameters>(),
+       .range = ParamRange::positive(),
+       .unit = "d",
+       .doc = "initial ghost-layer width along periodic axes (widened automatically)"},
+  }};
+  return table;
+}
+
+const dem::ParamTable<PnmOptions>& permeabilityParams() {
+  static const dem::ParamTable<PnmOptions> table{{
+      {.key = "pressure_drop",
+       .field = field<&PnmOptions::pressureDrop>(),
+       .range = ParamRange::positive(),
+       .unit = "Pa",
+       .doc = "pressure drop over the box along the flow axis (sets Re with the inertial term)"},
+  }};
+  return table;
+}
+
+const dem::ParamTable<PnmFluidConfig>& coupledParams() {
+  static const dem::ParamTable<PnmFluidConfig> table{{
+      {.key = "fluid_time_step",
+       .field = field<&PnmFluidConfig::fluidTimeStep>(),
+       .range = ParamRange::positive(),
+       .unit = "s",
+       .doc = "time between fluid exchanges; the DEM sub-cycles in between",
+       .required = true},
+      {.key = "retessellation_fraction",
+       .field = field<&PnmFluidConfig::retessellationFraction>(),
+       .range = ParamRange::nonNegative(),
+       .unit = "radius",
+       .doc = "re-tessellate when a particle moved this fraction of its radius; 0: every exchange"},
+      {.key = "pressure_drop",
+       .field = field<&PnmFluidConfig::initialPressureDrop>(),
+       .range = ParamRange::nonNegative(),
+       .unit = "Pa",
+       .doc = "pressure drop bottom minus top (the initial one with target_force)"},
+      {.key = "target_force",
+       .field = field<&PnmFluidConfig::targetForce>(),
+       .range = ParamRange::nonNegative(),
+       .unit = "N",
+       .doc = "relax the pressure drop until the total fluid force along z is this; 0: fixed drop",
+       .citation = "paper Fig. 4"},
+      {.key = "force_relaxation",
+       .field = field<&PnmFluidConfig::forceRelaxation>(),
+       .range = ParamRange::openClosed(0.0, 1.0),
+       .unit = "-",
+       .doc = "relaxation factor of target_force"},
+      {.key = "boundary_drag",
+       .field = field<&PnmFluidConfig::boundaryDrag>(),
+       .doc = "empirical drag on particles in the large inlet and outlet pores",
+       .citation = "paper 2.2; Rong et al. 2013"},
+      {.key = "large_pore_factor",
+       .field = field<&PnmFluidConfig::largePoreFactor>(),
+       .range = ParamRange::positive(),
+       .unit = "-",
+       .doc = "a boundary pore is large above this many times the median interior void volume"},
+  }};
+  return table;
+}
+
+} // namespace dempnm
