@@ -2,8 +2,8 @@
 #include "dempnm/PnmFluidModel.hpp"
 
 #include "dem/InstabilityError.hpp"
+#include "dempnm/BoundaryPoreDrag.hpp"
 #include "dempnm/FlowNetwork.hpp"
-#include "reference/rong/rong.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -216,7 +216,7 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
       const double wn = norm(w);
       Vec3 f{0.0, 0.0, gradient * M_PI * d * d * d / 6.0};
       if (wn > 0.0 && options_.density > 0.0) {
-        const double fd = reference::rong::dragForce(porosity_, wn, d, options_.viscosity, options_.density);
+        const double fd = boundaryPoreDragForce(porosity_, wn, d, options_.viscosity, options_.density);
         f += w * (fd / wn);
       }
       force[i] = f;

@@ -13,3 +13,8 @@ add_executable(pnm_fluid_model_test pnm_fluid_model_test.cpp)
 target_include_directories(pnm_fluid_model_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pnm_fluid_model_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
 gtest_discover_tests(pnm_fluid_model_test PROPERTIES LABELS unit)
+# The boundary-pore drag of the coupled pore network equals the reference it was moved out of.
+add_executable(pnm_boundary_drag_test pnm_boundary_drag_test.cpp)
+target_include_directories(pnm_boundary_drag_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pnm_boundary_drag_test PRIVATE porebench_pnm GTest::gtest_main porebench_options)
+gtest_discover_tests(pnm_boundary_drag_test PROPERTIES LABELS unit)
