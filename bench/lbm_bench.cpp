@@ -12,7 +12,7 @@
 // threads, so the ratio holds on a shared machine.
 //
 // BM_LbmKernel/<variant>/<n>/<threads> compares the kernel variants of lbm/StreamCollide.hpp
-// (0 Direct, 1 Split, 2 Fused, 3 SplitPrefetch) for the notes.
+// (0 Direct, 1 Split, 2 Fused, 3 SplitPrefetch) for docs/lbm.md, 'Kernel variants'.
 //
 // BM_LbmMovingParticles/<cells per diameter>/<threads>: the lattice of the periodic 7.5 d cell
 // (suite periodic-cell) with its 403 spheres (eps = 0.5, dem::randomPacking) all moving, one full

@@ -10,7 +10,7 @@
 //   the pore centres: g = A_f D*^2 / (32 mu L). Why this D*: it reproduces the paper's own throat
 //   correlation (Eq. 12, D_throat = (1.07 eps^1.86 + 0.192) d) for its regular-tetrahedron pore unit
 //   within 1-3 % over eps = 0.33-0.77 (the hydraulic diameter 4 A_f / P_f is 17-90 % off and the
-//   inscribed circle 20-35 % off; table in /work/notes/pnm.md), and L = 2 x inradius reproduces its
+//   inscribed circle 20-35 % off; docs/pnm.md, 'Throat laws'), and L = 2 x inradius reproduces its
 //   Eq. 13 L_throat within 1-2 %.
 // - "chareyre_hydraulic_radius": Chareyre et al. 2012 (Transp. Porous Media 94:595; YADE
 //   FlowBoundingSphere.ipp), g = alpha A_f R_h^2 / (mu L) with alpha = 1/2, R_h = V/S of the throat

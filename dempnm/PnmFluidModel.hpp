@@ -22,7 +22,7 @@
 //  4. Large boundary pores (the paper's section 2.2): pores bounded by the inlet or outlet face
 //     whose void volume exceeds largePoreFactor x the median void volume of the interior pores.
 //     Their particles get, instead of the network force, the empirical drag of Rong, Dong and Yu
-//     2013 (reference/rong, Di Felice form with beta(eps, Re); physics.md 3.6) computed from the
+//     2013 (dempnm/BoundaryPoreDrag.hpp, Di Felice form with beta(eps, Re); physics.md 3.6) computed from the
 //     cell-averaged fluid velocity and porosity, plus the mean-pressure-gradient force V_p dP/L.
 //  5. Drive: if targetForce > 0, the pressure difference is relaxed after every exchange,
 //     dP <- dP + relaxation (dP F_target / F_z - dP)   (the paper's Fig. 4 relaxation, delta = 0.5,

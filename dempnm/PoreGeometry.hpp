@@ -1,6 +1,6 @@
 // PoreGeometry: volumes, areas and lengths of the pores and throats of a Tessellation.
 //
-// Definitions (documented in /work/notes/pnm.md and the README's "Pore network" section):
+// Definitions (docs/pnm.md, 'Pore geometry', and the README's "Pore network" section):
 // - Pore centre: the power (radical) centre of its four spheres (Chareyre et al. 2012), so that a
 //   throat's centre-to-centre segment is normal to its facet.
 // - Pore void volume: the tetrahedron (clipped by the box faces of its wall spheres) minus the four

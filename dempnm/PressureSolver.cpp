@@ -18,7 +18,7 @@ struct PressureSolver::Impl {
   cholmod_factor* l = nullptr;
   // Re-solves use the supernodal factor directly: with OpenBLAS its triangular solves beat a
   // simplicial copy (BM_PnmResolve/8000 CPU 11.8 vs 18.0 ms; with the reference BLAS the copy
-  // had won at 1000 spheres, notes/pnm.md).
+  // had won at 1000 spheres, docs/pnm.md, 'Pressure solve').
   cholmod_dense* b = nullptr;
   cholmod_dense* x = nullptr;
   cholmod_dense* y = nullptr;

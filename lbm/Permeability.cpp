@@ -188,7 +188,7 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
   // Superficial velocity along the axis: mean over the box cells, zero in solids, scaled by the mean
   // fluid density (rho0 = 1). Bouzidi's interpolated bounce-back does not conserve mass: in a
   // periodic box the fluid mass grows linearly, in proportion to the flow (random packing, 27
-  // spheres, 8 cells/d, Re 0.01: +7e-7 per step, /work/notes/lbm.md), and U_s = j / rho falls with
+  // spheres, 8 cells/d, Re 0.01: +7e-7 per step, docs/lbm.md), and U_s = j / rho falls with
   // it, so U_s alone never settles. The mass flux rho U_s is steady, and with mu = rho nu Darcy's
   // k = mu U_s / G = nu (rho U_s) / G. Ladd conserves mass: rho = 1 to round-off, no change.
   auto superficial = [&]() {

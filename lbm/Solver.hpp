@@ -55,7 +55,7 @@ struct SolverConfig {
   BoundaryLaw boundaryLaw = BoundaryLaw::Bouzidi;
   double tau = 1.0;
   double magic = 3.0 / 16.0;
-  KernelVariant kernel = KernelVariant::SplitPrefetch; // fastest measured (notes)
+  KernelVariant kernel = KernelVariant::SplitPrefetch; // fastest measured (docs/lbm.md)
   // Average the two bounced populations of a fluid node in a sub-cell gap (Solver.cpp).
   bool dampSandwichedNodes = false;
 };

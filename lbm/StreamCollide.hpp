@@ -8,7 +8,7 @@
 // the sweep; walls, particles and open boundaries are imposed around it (Solver.hpp).
 //
 // Kernel variants (all produce identical results; measured in bench/lbm_bench.cpp, figures in
-// /work/notes/lbm.md):
+// docs/lbm.md, 'Kernel variants'):
 //   Direct: per cell pull 19 values, collide, write 19 values (38 concurrent memory streams).
 //   Split:  per chunk of rows, (1) copy each population's shifted source rows into a thread-local
 //           buffer one population at a time, (2) collide in the buffer (cache resident), (3) write
@@ -305,7 +305,7 @@ private:
 // 19-population buffer stays in L2.
 // Bytes of the per-thread chunk buffer (a tuning knob for bench/lbm_bench.cpp). 32 KiB keeps the
 // 19-population buffer in L1 (one 128-cell row is 19.5 KiB); 96 KiB (L2) measured 25-35 % slower
-// (notes).
+// (docs/lbm.md, 'Chunk buffer').
 inline std::size_t& chunkBufferBytes() {
   static std::size_t bytes = 32 * 1024;
   return bytes;

@@ -6,7 +6,7 @@ packages=(cmake ninja-build g++ git libeigen3-dev libcgal-dev libsuitesparse-dev
           python3-numpy clang-format
           # OpenBLAS, serial build: becomes libblas.so.3/liblapack.so.3 through Debian's alternatives.
           # Supernodal CHOLMOD (the pore-network pressure solve) is BLAS-bound; against the reference
-          # netlib BLAS it cuts BM_PnmRebuildPeriodic/8000 from 3.55 to 1.09 s CPU (notes/pnm.md).
+          # netlib BLAS it cuts BM_PnmRebuildPeriodic/8000 from 3.55 to 1.09 s CPU (docs/pnm.md).
           # Serial, not pthread/openmp: no thread pool to oversubscribe the cores or fight OpenMP.
           libopenblas0-serial)
 missing=()

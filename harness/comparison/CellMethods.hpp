@@ -40,7 +40,7 @@ struct LbmSettings {
   double maxTau = 1.0; // tau is min(maxTau, from the lattice slip)
   std::string precision = "double";
   // TRT magic parameter: 1/4, the "most stable" choice (physics.md 5.2); with 3/16 the Re = 100 run
-  // at 8 cells per diameter (tau = 0.505) diverged within 100 steps (notes/comparison.md).
+  // at 8 cells per diameter (tau = 0.505) diverged within 100 steps (docs/comparison.md).
   double magic = 0.25;
   bool averageForceOverTwoSteps = true; // lbm::LbmFluidConfig (off only to show why it is on)
   // Develop the flow through the initial packing at rest first (lbm::LbmFluidConfig), at most

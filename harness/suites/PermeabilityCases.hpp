@@ -105,7 +105,7 @@ CaseRun runIsolated(const PackingCase& c, const MethodSpec& m, const std::filesy
 // the SC and FCC unit cells; Ladd for random packings, because with Bouzidi the random packings do
 // not reach the steady state (measured 15:30: random eps=0.40 seed 1, 27 spheres, 8 cells/d: U_s
 // still changes by more than 1e-4 per 1000 steps after 40 000 steps, while Ladd meets 1e-6 per 100
-// steps in 900 steps; reported to the LBM module in /work/notes/suites.md).
+// steps in 900 steps; docs/suites.md, 'Boundary law of random packings').
 inline std::string primaryBoundary(Family f) {
   return f == Family::Random ? "ladd" : "bouzidi";
 }

@@ -2,7 +2,8 @@
 // exponent, beta(eps, Re) = 2.65 (eps + 1) - (5.3 - 3.5 eps) eps^2 exp(-(1.5 - log10 Re)^2 / 2),
 // F_d = (1/2) C_d0 rho_f (pi d^2/4) eps^2 |W| W eps^(-beta), Re = rho_f eps |W| d / mu.
 // [SRC: PhasicFlowPlus Rong.hpp; the original paper was not available, see SOURCE.md.]
-// Used by the pore network for large boundary pores (paper section 2.2, physics.md section 3.6).
+// Validation reference for the pore network's large-boundary-pore drag (paper section 2.2,
+// physics.md section 3.6), which the model computes with dempnm/BoundaryPoreDrag.hpp.
 #pragma once
 
 #include "reference/di_felice/di_felice.hpp"

@@ -43,7 +43,7 @@ lbm::LbmOptions opts(double res, lbm::BoundaryLaw law) {
 
 // The fast ctest subset: phi = 0.216 and 0.45 at 24 cells per diameter (unit cells of 32^3 and
 // 25^3), phi = 0.064 at 16 (a 32^3 cell; 24 would need 48^3 and ~15k steps). The full sweep
-// 8-32 with convergence orders is in /work/notes/lbm.md.
+// 8-32 with convergence orders: docs/lbm.md, 'Measurements' (orders only; the table was lost).
 TEST(LbmZickHomsy, BouzidiWithin3PercentAt24CellsPerDiameter) {
   for (auto [phi, res] : {std::pair{0.216, 24.0}, std::pair{0.45, 24.0}, std::pair{0.064, 16.0}}) {
     const ScResult r = runSc(phi, opts(res, lbm::BoundaryLaw::Bouzidi));
@@ -66,7 +66,7 @@ TEST(LbmZickHomsy, LaddWithin8PercentAt16CellsPerDiameter) {
 
 // Exact for bounce-back: with Lambda fixed the steady TRT solution depends on tau only through
 // Lambda (Ginzburg and d'Humieres 2003). Bouzidi's linear interpolation is not exactly
-// tau-free (4 % between tau = 0.8 and 1.6 at 12 cells per diameter, notes), so the test uses Ladd.
+// tau-free (4 % between tau = 0.8 and 1.6 at 12 cells per diameter, docs/lbm.md), so the test uses Ladd.
 TEST(LbmZickHomsy, TrtPermeabilityIndependentOfTau) {
   auto o = opts(12, lbm::BoundaryLaw::Ladd);
   o.tau = 0.8;

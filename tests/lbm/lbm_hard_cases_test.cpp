@@ -39,7 +39,7 @@ TEST(LbmMovingSphere, DragMatchesZickHomsyAtLowRe) {
   // (A dilute box relaxes too slowly for ctest: the Darcy time k/nu is 860 steps at phi = 0.03,
   // 29 here.) Tolerances: against the same sphere held fixed (computePermeability, same lattice)
   // 1.5 %, the Galilean-invariance error of moving bounce-back with refilling; against Z&H 4 %,
-  // because at 12 cells per diameter the fixed sphere itself is 2.5 % low (notes; the 3 % figure
+  // because at 12 cells per diameter the fixed sphere itself is 2.5 % low (docs/lbm.md; the 3 % figure
   // of the issue is for >= 24 cells).
   const int L = 16;
   const double a = 6.0, V = 0.02, nu = 1.0 / 6.0;
@@ -98,7 +98,7 @@ TEST(LbmMovingSphere, FreeSphereConservesTotalMomentum) {
   // momentum it loses goes into the fluid through momentum exchange plus the covering and
   // refilling corrections. Tolerance 2 % of the initial momentum over 300 steps: the
   // Galilean-invariant exchange and the equilibrium refill are not exactly conservative
-  // (measured drift in the notes).
+  // (the measured drift was not recovered: docs/lbm.md, 'Measurements').
   auto s = periodicBox(24);
   s->initialise([](int, int, int) { return CellState{1.0, {}}; });
   const double a = 4.0, mass = 4.0 * 4.0 / 3.0 * M_PI * a * a * a;
@@ -308,7 +308,7 @@ TEST(LbmPermeability, BouzidiReachesSteadyStateOnARandomPacking) {
   // Ladd's on the same lattice within 40 %: measured k/d^2 Bouzidi / Ladd 0.001313 / 0.000999 at 8,
   // 0.001134 / 0.000941 at 12, 0.001054 / 0.000918 at 16 cells/d: both fall with resolution towards
   // ~0.0009 and the gap (31, 20, 15 %) closes; 8 cells/d resolves the thin gaps of the overlapping
-  // spheres poorly (notes/lbm.md).
+  // spheres poorly (docs/lbm.md, 'Bouzidi on random packings').
   const double eps = 0.40, d = 1e-3;
   const int n = 27;
   const double side = std::cbrt(n * M_PI * d * d * d / (6.0 * (1.0 - eps)));

@@ -5,7 +5,7 @@
 //    for SC: each square face throat is split into two triangular throats and, with g ~ A_f^2
 //    (Thompson-Fogler, D* area-equivalent), that alone halves the face conductance; the cube's
 //    co-spherical cells all share one power centre. The bands below are therefore wide physics
-//    bands (the sign and size of the deviation explained in /work/notes/pnm.md), and each law is
+//    bands (the sign and size of the deviation: docs/pnm.md, 'Validation bands'), and each law is
 //    also pinned to the deviation measured when the test was written (+-3 %), so a change of the
 //    model shows up as a failure to be explained, not as silent drift.
 // 2. Random packings, porosity 0.36-0.48, vs Kozeny-Carman k = d^2 eps^3 / (180 (1 - eps)^2)
@@ -13,7 +13,7 @@
 //    (thompson_fogler). Why: the Carman constant 180 and Ergun's 150 differ by 20 % for the same
 //    beds, KC ignores the size spread (+-20 % here) and the small periodic samples (~400 spheres)
 //    scatter by several %. chareyre_hydraulic_radius MISSES this band at eps >= 0.44 (k/k_KC = 1.41
-//    and 1.59 when written; reported in /work/notes/pnm.md, not hidden): for it the test asserts the
+//    and 1.59 when written; reported in docs/pnm.md, not hidden): for it the test asserts the
 //    measured bias (k/k_KC rising with eps, within a factor 2), which is what the comparison of the
 //    two laws relies on.
 #include "dempnm/Permeability.hpp"
