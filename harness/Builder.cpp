@@ -24,7 +24,7 @@ std::string attachFluidModel(const SceneFile& file, dem::Simulation& simulation)
     sum += 2.0 * r;
   context.meanDiameter = simulation.size() ? sum / static_cast<double>(simulation.size()) : 0.0;
   context.log = &std::cerr;
-  simulation.setFluidModel(buildFluidModel(file.fluid->model, file.fluid->config, context));
+  simulation.setFluidModel(buildFluidModel(file.fluid->model, file.fluid->config, &context));
   return file.fluid->model;
 }
 

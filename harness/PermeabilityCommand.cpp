@@ -90,12 +90,10 @@ int permeabilityCommand(const PermeabilityCommandOptions& o) {
   try {
     const toml::value settings = keyValueTable(o.settings, "--set");
     const TomlTable table(settings, "--set", "permeability --fluid " + o.fluid);
-    for (const auto& section : model->schema())
-      if (section.title.rfind("porebench permeability", 0) == 0)
-        for (const auto& row : section.rows)
-          table.declare(row.key);
+    std::any options = model->permeabilityDefaults();
+    model->readPermeability(TomlParamSource(table), options);
     table.finish(); // an unknown key stops here, before the run
-    r = model->permeability(problem, TomlParamSource(table), o.threads);
+    r = model->permeability(problem, options, o.threads);
   } catch (const SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

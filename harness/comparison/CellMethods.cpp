@@ -2,6 +2,7 @@
 #include "harness/comparison/CellMethods.hpp"
 
 #include "dempnm/PnmFluidModel.hpp"
+#include "harness/models/FluidModels.hpp"
 #include "lbm/LbmFluidModel.hpp"
 
 #include <algorithm>
@@ -67,15 +68,13 @@ MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const
     o.targetForce = cell.buoyantWeight() * static_cast<double>(scene.particles.size());
     o.boundaryDrag = settings.boundaryDrag;
     o.largePoreFactor = settings.largePoreFactor;
-    return CoupledMethod{"pnm", std::make_unique<dempnm::PnmFluidModel>(o)};
+    return CoupledMethod{"pnm", buildFluidModel("pnm", o)};
   };
 }
 
 MethodFactory lbmMethod(const CellParameters& cell, const FlowPoint& flow, const LbmSettings& settings) {
   const lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
-  return [config](const dem::Scene&) {
-    return CoupledMethod{"lbm", std::make_unique<lbm::LbmFluidModel>(config, &std::cerr)};
-  };
+  return [config](const dem::Scene&) { return CoupledMethod{"lbm", buildFluidModel("lbm", config)}; };
 }
 
 } // namespace harness::comparison

@@ -8,6 +8,7 @@
 #include "lbm/Params.hpp"
 #include "lbm/Permeability.hpp"
 
+#include <iostream>
 #include <stdexcept>
 
 namespace harness {
@@ -44,21 +45,30 @@ void readPnm(const dem::ParamSource& table, std::any& config) {
   dem::readParams(dempnm::coupledParams(), table, c);
 }
 
-std::unique_ptr<dem::FluidModel> buildPnm(const std::any& config, const FluidContext& context) {
+std::unique_ptr<dem::FluidModel> buildPnm(const std::any& config, const FluidContext* context) {
   auto c = std::any_cast<const dempnm::PnmFluidConfig&>(config);
-  c.box = context.box;
-  c.periodic = context.periodic;
-  c.viscosity = context.viscosity;
-  c.density = context.density;
+  if (context) {
+    c.box = context->box;
+    c.periodic = context->periodic;
+    c.viscosity = context->viscosity;
+    c.density = context->density;
+  }
   return std::make_unique<dempnm::PnmFluidModel>(c);
 }
 
-dem::PermeabilityResult pnmPermeability(const dem::PermeabilityProblem& problem,
-                                        const dem::ParamSource& table, int) {
-  dempnm::PnmOptions options;
-  dem::readParams(dempnm::networkParams(), table, options);
-  dem::readParams(dempnm::permeabilityParams(), table, options);
-  return dempnm::computePermeability(problem, options);
+std::any pnmPermeabilityDefaults() {
+  return dempnm::PnmOptions{};
+}
+
+void readPnmPermeability(const dem::ParamSource& table, std::any& options) {
+  auto& o = std::any_cast<dempnm::PnmOptions&>(options);
+  dem::readParams(dempnm::networkParams(), table, o);
+  dem::readParams(dempnm::permeabilityParams(), table, o);
+}
+
+dem::PermeabilityResult pnmPermeability(const dem::PermeabilityProblem& problem, const std::any& options,
+                                        int) {
+  return dempnm::computePermeability(problem, std::any_cast<const dempnm::PnmOptions&>(options));
 }
 
 // [lbm]: D3Q19 lattice Boltzmann with moving bounce-back particles.
@@ -79,23 +89,36 @@ void readLbm(const dem::ParamSource& table, std::any& config) {
   dem::readParams(lbm::coupledParams(), table, c);
 }
 
-std::unique_ptr<dem::FluidModel> buildLbm(const std::any& config, const FluidContext& context) {
+std::unique_ptr<dem::FluidModel> buildLbm(const std::any& config, const FluidContext* context) {
   auto c = std::any_cast<const lbm::LbmFluidConfig&>(config);
-  c.box = context.box;
-  c.periodic = context.periodic;
-  c.viscosity = context.viscosity;
-  c.density = context.density;
-  c.diameter = context.meanDiameter;
-  return std::make_unique<lbm::LbmFluidModel>(c, context.log);
+  std::ostream* log = &std::cerr;
+  if (context) {
+    c.box = context->box;
+    c.periodic = context->periodic;
+    c.viscosity = context->viscosity;
+    c.density = context->density;
+    c.diameter = context->meanDiameter;
+    log = context->log;
+  }
+  return std::make_unique<lbm::LbmFluidModel>(c, log);
 }
 
-dem::PermeabilityResult lbmPermeability(const dem::PermeabilityProblem& problem,
-                                        const dem::ParamSource& table, int threads) {
-  lbm::LbmOptions options;
-  dem::readParams(lbm::latticeParams(), table, options);
-  dem::readParams(lbm::permeabilityParams(), table, options);
-  options.threads = threads;
-  return lbm::computePermeability(problem, options);
+std::any lbmPermeabilityDefaults() {
+  return lbm::LbmOptions{};
+}
+
+void readLbmPermeability(const dem::ParamSource& table, std::any& options) {
+  auto& o = std::any_cast<lbm::LbmOptions&>(options);
+  dem::readParams(lbm::latticeParams(), table, o);
+  dem::readParams(lbm::permeabilityParams(), table, o);
+}
+
+dem::PermeabilityResult lbmPermeability(const dem::PermeabilityProblem& problem, const std::any& options,
+                                        int threads) {
+  auto o = std::any_cast<const lbm::LbmOptions&>(options);
+  if (threads != 0)
+    o.threads = threads;
+  return lbm::computePermeability(problem, o);
 }
 
 } // namespace
@@ -103,9 +126,9 @@ dem::PermeabilityResult lbmPermeability(const dem::PermeabilityProblem& problem,
 const std::vector<FluidModelRow>& fluidModels() {
   static const std::vector<FluidModelRow> rows = {
       {"pnm", "pore network, explicit sequential coupling (paper Fig. 2), flow along z", pnmSchema,
-       pnmDefaults, readPnm, buildPnm, pnmPermeability},
+       pnmDefaults, readPnm, buildPnm, pnmPermeabilityDefaults, readPnmPermeability, pnmPermeability},
       {"lbm", "D3Q19 lattice Boltzmann with moving bounce-back particles", lbmSchema, lbmDefaults, readLbm,
-       buildLbm, lbmPermeability},
+       buildLbm, lbmPermeabilityDefaults, readLbmPermeability, lbmPermeability},
   };
   return rows;
 }
@@ -124,12 +147,23 @@ std::vector<std::string> fluidModelNames() {
   return names;
 }
 
+const FluidModelRow& fluidModel(const std::string& name) {
+  if (const FluidModelRow* row = findFluidModel(name))
+    return *row;
+  std::string names;
+  for (const auto& row : fluidModels())
+    names += (names.empty() ? "\"" : ", \"") + row.name + "\"";
+  throw std::invalid_argument("no fluid model \"" + name + "\" in this build; registered: " + names);
+}
+
 std::unique_ptr<dem::FluidModel> buildFluidModel(const std::string& name, const std::any& config,
-                                                 const FluidContext& context) {
-  const FluidModelRow* row = findFluidModel(name);
-  if (!row)
-    throw std::invalid_argument("no fluid model \"" + name + "\" in this build");
-  return row->build(config, context);
+                                                 const FluidContext* context) {
+  return fluidModel(name).build(config, context);
+}
+
+dem::PermeabilityResult fluidPermeability(const std::string& name, const dem::PermeabilityProblem& problem,
+                                          const std::any& options, int threads) {
+  return fluidModel(name).permeability(problem, options, threads);
 }
 
 } // namespace harness

@@ -49,10 +49,14 @@ struct FluidModelRow {
   // The coupled model's configuration with every default, then with the table's keys read in.
   std::any (*coupledDefaults)() = nullptr;
   void (*readCoupled)(const dem::ParamSource& table, std::any& config) = nullptr;
-  std::unique_ptr<dem::FluidModel> (*build)(const std::any& config, const FluidContext& context) = nullptr;
-  // The fixed-bed permeability with the keys of `table` (the rows of the permeability sections).
-  dem::PermeabilityResult (*permeability)(const dem::PermeabilityProblem& problem,
-                                          const dem::ParamSource& table, int threads) = nullptr;
+  // `context` fills the box, periodicity, fluid and diameter; nullptr: `config` is complete.
+  std::unique_ptr<dem::FluidModel> (*build)(const std::any& config, const FluidContext* context) = nullptr;
+  // The fixed-bed permeability: its options with every default, with the keys of a table read in
+  // (the rows of the permeability section), and the run (threads 0: the options' own).
+  std::any (*permeabilityDefaults)() = nullptr;
+  void (*readPermeability)(const dem::ParamSource& table, std::any& options) = nullptr;
+  dem::PermeabilityResult (*permeability)(const dem::PermeabilityProblem& problem, const std::any& options,
+                                          int threads) = nullptr;
 };
 
 const std::vector<FluidModelRow>& fluidModels();
@@ -61,9 +65,16 @@ const FluidModelRow* findFluidModel(const std::string& name);
 // "none" followed by the registered names, for messages and --fluid help.
 std::vector<std::string> fluidModelNames();
 
-// The coupled model of row `name` with `config` (from readCoupled or a typed configuration of the
-// model's own, e.g. lbm::LbmFluidConfig) in `context`.
+// The row named `name`; throws std::invalid_argument naming the registered ones if there is none.
+const FluidModelRow& fluidModel(const std::string& name);
+
+// The coupled model of row `name` with `config` (from readCoupled, or a complete configuration of
+// the model's own type, e.g. lbm::LbmFluidConfig, with context nullptr).
 std::unique_ptr<dem::FluidModel> buildFluidModel(const std::string& name, const std::any& config,
-                                                 const FluidContext& context);
+                                                 const FluidContext* context = nullptr);
+// The fixed-bed permeability with row `name` and `options` of the model's own type
+// (dempnm::PnmOptions, lbm::LbmOptions).
+dem::PermeabilityResult fluidPermeability(const std::string& name, const dem::PermeabilityProblem& problem,
+                                          const std::any& options, int threads = 0);
 
 } // namespace harness

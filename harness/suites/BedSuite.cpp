@@ -29,6 +29,7 @@
 #include "harness/Plot.hpp"
 #include "harness/Suite.hpp"
 #include "harness/suites/Suites.hpp"
+#include "harness/models/FluidModels.hpp"
 #include "reference/ergun/ergun.hpp"
 #include "reference/kozeny_carman/kozeny_carman.hpp"
 #include "reference/wen_yu/wen_yu.hpp"
@@ -198,7 +199,7 @@ public:
       dempnm::PnmOptions opts;
       opts.inertial = false;
       opts.pressureDrop = weightPerArea;
-      const dem::PermeabilityResult r = dempnm::computePermeability(problem, opts);
+      const dem::PermeabilityResult r = fluidPermeability("pnm", problem, opts);
       permeability = r.permeability_m2;
       umfViscous = r.flow_rate_m3_s / area;
       CaseResult c;
@@ -225,7 +226,7 @@ public:
       Stopwatch clock;
       dempnm::PnmOptions opts;
       opts.conductance = "chareyre_hydraulic_radius";
-      const dem::PermeabilityResult r = dempnm::computePermeability(problem, opts);
+      const dem::PermeabilityResult r = fluidPermeability("pnm", problem, opts);
       CaseResult c;
       c.name = "permeability_chareyre_law";
       c.method = "pnm";
@@ -245,7 +246,7 @@ public:
       dempnm::PnmOptions opts;
       opts.inertial = true;
       opts.pressureDrop = weightPerArea;
-      const dem::PermeabilityResult r = dempnm::computePermeability(problem, opts);
+      const dem::PermeabilityResult r = fluidPermeability("pnm", problem, opts);
       umfInertial = r.flow_rate_m3_s / area;
       const double reMf = p.fluidDensity * umfInertial * d / p.viscosity;
       for (const auto& [ref, source, label] : {std::tuple{uErgun, ergunSource, std::string("ergun")},

@@ -29,6 +29,7 @@
 #include "harness/comparison/CellMethods.hpp"
 #include "harness/comparison/CoupledRun.hpp"
 #include "harness/suites/Suites.hpp"
+#include "harness/models/FluidModels.hpp"
 #include "lbm/Permeability.hpp"
 #include "reference/kozeny_carman/kozeny_carman.hpp"
 
@@ -471,7 +472,7 @@ private:
     std::vector<double> res, kl;
     double kPnm = 0.0;
     try {
-      const dem::PermeabilityResult r = dempnm::computePermeability(pnmProb, {});
+      const dem::PermeabilityResult r = fluidPermeability("pnm", pnmProb, dempnm::PnmOptions{});
       kPnm = r.k_over_d2;
       CaseResult c;
       c.name = "static k pnm";
@@ -490,7 +491,7 @@ private:
         o.resolution = n;
         o.threads = context.threads;
         o.tolerance = 1e-5;
-        const dem::PermeabilityResult r = lbm::computePermeability(prob, o);
+        const dem::PermeabilityResult r = fluidPermeability("lbm", prob, o);
         CaseResult c;
         c.name = fmt::format("static k lbm N={:g}", n);
         c.method = "lbm";

@@ -26,6 +26,7 @@
 #include "dempnm/PnmFluidModel.hpp"
 #include "harness/Suite.hpp"
 #include "harness/suites/Suites.hpp"
+#include "harness/models/FluidModels.hpp"
 #include "lbm/LbmFluidModel.hpp"
 #include "lbm/Permeability.hpp"
 #include "lbm/Units.hpp"
@@ -169,7 +170,8 @@ Verdict lbmLowTau(CaseResult& c, lbm::Collision collision, bool quick) {
   const std::vector<double> radius{d / 2};
   std::vector<dem::Vec3> force(1), torque(1);
   try {
-    lbm::LbmFluidModel model(o, nullptr);
+    const auto lbmModel = buildFluidModel("lbm", o);
+    dem::FluidModel& model = *lbmModel;
     for (long n = 0; n < steps; ++n)
       model.exchange(dem::ParticleStateView{centre, zero, zero, radius, n * model.fluidTimeStep()}, force,
                      torque);
@@ -225,7 +227,7 @@ Verdict lbmMachRejectedPermeability(CaseResult& c) {
   c.params = {{"reynolds", o.reynolds}, {"tau", o.tau}, {"cells_per_diameter", o.resolution}};
   c.metrics["superficial_mach_requested"] = uLattice * std::sqrt(3.0);
   try {
-    const dem::PermeabilityResult r = lbm::computePermeability(problem, o);
+    const dem::PermeabilityResult r = fluidPermeability("lbm", problem, o);
     double reached = 0.0;
     for (const auto& [key, value] : r.diagnostics)
       if (key == "superficial_velocity_lu")
@@ -243,7 +245,7 @@ Verdict lbmMachRejectedPermeability(CaseResult& c) {
 Verdict pnmSimpleCubic(CaseResult& c, bool quick) {
   const double phi = 0.4, d = 0.01;
   dem::PermeabilityProblem problem = simpleCubicProblem(phi, d, quick ? 3 : 6);
-  const dem::PermeabilityResult r = dempnm::computePermeability(problem, {});
+  const dem::PermeabilityResult r = fluidPermeability("pnm", problem, dempnm::PnmOptions{});
   // Bounded also means the forces still balance the pressure drop: the network's forces sum to
   // dP A to ~1e-13 on regular packings (README), so 1e-3 flags force lost in degenerate cells.
   const bool finite = std::isfinite(r.permeability_m2) && r.permeability_m2 > 0.0 &&
@@ -285,7 +287,7 @@ Verdict pnmIsolatedPore(CaseResult& c) {
   dem::PermeabilityProblem problem;
   problem.packing = withCluster;
   problem.axis = 2;
-  const dem::PermeabilityResult res = dempnm::computePermeability(problem, {});
+  const dem::PermeabilityResult res = fluidPermeability("pnm", problem, dempnm::PnmOptions{});
   const bool finite = std::isfinite(res.permeability_m2) && res.permeability_m2 > 0.0;
   c.params = {{"spheres", static_cast<double>(withCluster.size())}, {"cluster_side_over_r", side / r}};
   c.metrics["k_over_d2"] = res.k_over_d2;
@@ -458,7 +460,7 @@ Verdict pnmCoupledParticlesLeaveTop(CaseResult& c, bool quick) {
               {"duration_s", s.run.duration}};
   try {
     dem::Simulation sim(s);
-    sim.setFluidModel(std::make_unique<dempnm::PnmFluidModel>(o));
+    sim.setFluidModel(buildFluidModel("pnm", o));
     sim.run();
     std::size_t above = 0;
     for (const dem::Vec3& x : sim.positions())
