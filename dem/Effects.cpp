@@ -193,7 +193,7 @@ const std::vector<EffectRow>& effectTable() {
        .activate = [](Effects& e, const ParamSource*) { e.slidingFriction.emplace(); },
        .isActive = [](const Effects& e) { return e.slidingFriction.has_value(); }},
       {.name = "rolling_friction",
-       .doc = "constant-torque rolling resistance, torque mu_r R* |F_n| against the rolling velocity",
+       .doc = "constant-torque rolling resistance, torque mu_r R* F_n against the rolling velocity",
        .needs = {"hertz_mindlin"},
        .materialKeys = {{
            {.key = "rolling_friction",
