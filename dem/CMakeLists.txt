@@ -1,4 +1,5 @@
-# porebench_dem: the shared DEM engine (Simulation), packings (PackingGenerator, PackingIo) and
+# porebench_dem: the shared DEM engine (Simulation and its parts: ParticleStore, NeighbourList,
+# ContactKernel with the laws of contact/, Integrator), packings (PackingGenerator, PackingIo) and
 # the shared contracts (Vec3, Packing, Scene, FluidModel). Uses no other project module.
 add_library(porebench_dem STATIC
   Params.cpp
@@ -6,6 +7,10 @@ add_library(porebench_dem STATIC
   TimeStep.cpp
   PackingIo.cpp
   PackingGenerator.cpp
+  ParticleStore.cpp
+  NeighbourList.cpp
+  ContactKernel.cpp
+  Integrator.cpp
   Simulation.cpp
 )
 target_include_directories(porebench_dem PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,15 +1,31 @@
 // Simulation: the DEM engine. Owns the particles of one dem::Scene, builds exactly the effects
 // the scene lists (Scene::effects), and advances them with velocity-Verlet.
 //
-// Design (see dem/Simulation.cpp for the kernels):
+// Design. The engine is split by data ownership; Simulation owns one of each:
+//   ParticleStore.*    particle arrays (structure of arrays, internal cell order), optional fields
+//   NeighbourList.*    cell sort, half neighbour list, periodic images
+//   ContactKernel.*    pair and wall contact loops and their contact history; the laws are the
+//                      pure functions of contact/ (HertzNormal, MindlinTangential,
+//                      RollingResistance, VanDerWaals), shared by both loops
+//   Integrator.*       velocity-Verlet kicks and drift, body forces (gravity, external)
+//   Simulation.*       this file: scene checks, the stage list of a step, scene-order accessors
+//   Error.hpp          DEM_VERIFY (always on) and DEM_ASSERT (debug builds)
 // - Particle index i everywhere in this API is the particle's index in Scene::particles and
-//   stays the same for the whole run (internal storage may be reordered for cache locality;
-//   the accessors always present scene order).
+//   stays the same for the whole run (internal storage is reordered for cache locality; the
+//   accessors always present scene order).
 // - Forces: Hertz-Mindlin normal and tangential contact with restitution damping, Coulomb
 //   sliding, rolling resistance, van der Waals (paper Eq. 3), gravity, plane walls, periodic
 //   boundaries, a per-particle external force/torque written by a FluidModel (or by the caller).
-//   The pair force is one kernel instantiated for the listed effects only; dispatch happens once
-//   per step, outside the pair loop.
+//   The contact loops are instantiated for the listed effects only; dispatch happens once, outside
+//   the loops.
+// - A step is a named, timed list of stages, composed when the simulation is built (and again
+//   when a fluid model is set); a stage whose effect is absent is not listed:
+//     fluid_exchange    FluidModel::exchange when one is due (only with a fluid model)
+//     kick_drift        half kick, drift, body forces of the new step (Integrator)
+//     neighbour_update  cell sort and list rebuild when a particle moved more than half the skin
+//     pair_contacts     particle-particle contacts (hertz_mindlin)
+//     wall_contacts     particle-wall contacts (hertz_mindlin and walls)
+//     kick              second half kick (Integrator)
 // - Coupling (paper Fig. 2, explicit sequential): if a FluidModel is set, step() calls
 //   FluidModel::exchange() every round(fluidTimeStep / timeStep) DEM steps (at least 1); the
 //   external force/torque it writes is held constant in between.
@@ -52,10 +68,12 @@ struct SimulationOptions {
 
 class Simulation {
 public:
-  // Validates what the engine itself needs (throws std::invalid_argument naming the problem):
-  // at least one material, material indices in range, positive radii and densities, a time step
-  // (run.timeStep or run.rayleighFraction), sliding/rolling friction or van der Waals only
-  // together with hertz_mindlin, a positive box extent along periodic axes.
+  // Expects a scene as the scene reader (harness/SceneReader) validates it: the reader's range
+  // checks (materials, particles, walls, time step, effect dependencies) are DEM_ASSERTs here, so
+  // debug builds abort on a scene that breaks them and release builds do not check them again.
+  // Throws std::invalid_argument (DEM_VERIFY) for what no reader checks: a scene without particles,
+  // rolling_friction without sliding_friction, non-positive SimulationOptions, a periodic box
+  // shorter than twice the interaction range.
   explicit Simulation(const Scene& scene, const SimulationOptions& options = {});
   ~Simulation();
   Simulation(Simulation&&) noexcept;
@@ -104,10 +122,15 @@ public:
 
   // Active effects, as Scene::effects::names().
   std::vector<std::string> activeEffects() const;
-  // Accumulated wall time (s) per phase: "neighbour_search", "contact" (all listed pair effects,
-  // fused in one kernel), "walls", "integration" (incl. gravity and external force), and when a
-  // fluid model is set "fluid" plus "fluid:<component>" from FluidModel::componentWallSeconds().
+  // Accumulated wall time (s) per phase, always these four in this order: "neighbour_search"
+  // (stage neighbour_update), "contact" (pair_contacts: all listed pair effects, fused in one
+  // kernel), "walls" (wall_contacts), "integration" (kick_drift + kick, incl. gravity and external
+  // force); and when a fluid model is set "fluid" (fluid_exchange) plus "fluid:<component>" from
+  // FluidModel::componentWallSeconds().
   std::vector<std::pair<std::string, double>> effectWallSeconds() const;
+  // Accumulated wall time (s) per stage of the step, in step order (the stage names above),
+  // including the evaluation at construction.
+  std::vector<std::pair<std::string, double>> stageWallSeconds() const;
 
   double kineticEnergy() const; // J, translational + rotational
   // J, Hertz normal elastic energy stored in the current particle-particle and particle-wall

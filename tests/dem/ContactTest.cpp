@@ -1,6 +1,6 @@
 // Single-contact tests of the DEM engine against closed forms. Each test states its reference.
-#include "dem/ContactLaws.hpp"
 #include "dem/Simulation.hpp"
+#include "dem/contact/VanDerWaals.hpp"
 #include "tests/dem/DemTestScenes.hpp"
 
 #include <gtest/gtest.h>
@@ -38,7 +38,7 @@ std::size_t runThroughContact(dem::Simulation& sim, std::size_t maxSteps = 20000
 }
 
 // Head-on restitution, reference: the set coefficient e (the Tsuji damping gives an
-// impact-speed-independent e, ContactLaws.hpp). Tolerance 2% (issue 2): the integrator's O(dt)
+// impact-speed-independent e, dem/contact/HertzNormal.hpp). Tolerance 2% (issue 2): the integrator's O(dt)
 // error at 0.05 of the Rayleigh step is well below that.
 class HeadOnRestitution : public ::testing::TestWithParam<double> {};
 

@@ -1,5 +1,6 @@
 // Many-particle tests of the DEM engine: energy conservation, the settled bed, threads, the fluid
-// hook, the effect list, and the instability diagnostics. Each test states its reference.
+// hook, the effect list and stage timers, the scene checks, and the instability diagnostics. Each test states
+// its reference.
 #include "dem/PackingGenerator.hpp"
 #include "dem/Simulation.hpp"
 #include "tests/dem/DemTestScenes.hpp"
@@ -195,6 +196,14 @@ TEST(Effects, AbsentEffectsDoNotAct) {
   EXPECT_EQ(phases[0].first, "neighbour_search");
   EXPECT_EQ(phases[1].first, "contact");
   EXPECT_GT(phases[3].second, 0.0);
+  // The step's stages: no walls, no fluid model, so no wall or fluid stage; "integration" is the
+  // sum of the two integrator stages.
+  const auto stages = drift.stageWallSeconds();
+  std::vector<std::string> names;
+  for (const auto& [name, seconds] : stages)
+    names.push_back(name);
+  EXPECT_EQ(names, (std::vector<std::string>{"kick_drift", "neighbour_update", "pair_contacts", "kick"}));
+  EXPECT_DOUBLE_EQ(phases[3].second, stages[0].second + stages[3].second);
 }
 
 TEST(Effects, NamesInCanonicalOrder) {
@@ -218,26 +227,46 @@ std::string constructionError(const dem::Scene& s) {
   return "no error";
 }
 
-TEST(Validation, BadScenesNameTheProblem) {
+// What no scene reader checks is verified in every build (DEM_VERIFY: std::invalid_argument naming
+// the problem).
+TEST(Validation, UncheckedInputIsVerified) {
+  dem::Scene s = demtest::contactScene(bead(0.5));
+  s.particles.push_back(sphere({0, 0, 0}, kR));
+  dem::Scene small = s;
+  small.domain.box = {{0, 0, 0}, {0.003, 0.01, 0.01}};
+  small.domain.periodic = {true, false, false};
+  EXPECT_NE(constructionError(small).find("periodic axis x"), std::string::npos);
+  dem::Scene rollingOnly = s;
+  rollingOnly.effects.rollingFriction = dem::RollingFrictionEffect{};
+  EXPECT_NE(constructionError(rollingOnly).find("list sliding_friction too"), std::string::npos);
+  dem::Scene empty = s;
+  empty.particles.clear();
+  EXPECT_NE(constructionError(empty).find("the scene has no particles"), std::string::npos);
+}
+
+// What the scene reader checks (tests/harness/SceneReaderTest, CliTest) the engine only asserts:
+// debug builds abort with the message, release builds do not check it again.
+TEST(ValidationDeathTest, ReaderCheckedInputIsAssertedInDebugBuilds) {
+#ifdef NDEBUG
+  GTEST_SKIP() << "DEM_ASSERT is compiled out in this (NDEBUG) build";
+#else
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
   dem::Scene s = demtest::contactScene(bead(0.5));
   s.particles.push_back(sphere({0, 0, 0}, kR));
   dem::Scene noContact = s;
   noContact.effects.hertzMindlin.reset();
   noContact.effects.slidingFriction = dem::SlidingFrictionEffect{};
-  EXPECT_NE(constructionError(noContact).find("list hertz_mindlin too"), std::string::npos);
+  EXPECT_DEATH(dem::Simulation{noContact}, "list hertz_mindlin too");
   dem::Scene badNu = s;
   badNu.materials[0].poissonRatio = 0.5;
-  EXPECT_NE(constructionError(badNu).find("Poisson ratio must be in (0, 0.5)"), std::string::npos);
+  EXPECT_DEATH(dem::Simulation{badNu}, "Poisson ratio must be in \\(0, 0.5\\)");
   dem::Scene badMat = s;
   badMat.particles[0].material = 3;
-  EXPECT_NE(constructionError(badMat).find("particle 0: material index 3"), std::string::npos);
+  EXPECT_DEATH(dem::Simulation{badMat}, "particle 0: material index 3");
   dem::Scene noStep = s;
   noStep.run.rayleighFraction.reset();
-  EXPECT_NE(constructionError(noStep).find("neither a time step nor a Rayleigh fraction"), std::string::npos);
-  dem::Scene small = s;
-  small.domain.box = {{0, 0, 0}, {0.003, 0.01, 0.01}};
-  small.domain.periodic = {true, false, false};
-  EXPECT_NE(constructionError(small).find("periodic axis x"), std::string::npos);
+  EXPECT_DEATH(dem::Simulation{noStep}, "neither a time step nor a Rayleigh fraction");
+#endif
 }
 
 // Instability diagnostics: a time step far above the Rayleigh step lets spheres overlap deeply.
@@ -320,6 +349,7 @@ TEST(FluidHook, ExchangeCadenceAndForceAct) {
   EXPECT_NEAR(sim.velocities()[1].z, 2.0 * f.z * sim.time() / m, 1e-9 * 2.0 * f.z * sim.time() / m);
   const auto phases = sim.effectWallSeconds();
   EXPECT_EQ(phases.back().first, "fluid:solve");
+  EXPECT_EQ(sim.stageWallSeconds().front().first, "fluid_exchange");
 }
 
 } // namespace
