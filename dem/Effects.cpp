@@ -182,6 +182,7 @@ const std::vector<EffectRow>& effectTable() {
        .doc = "Mindlin tangential spring with a Coulomb limit",
        .citation = "Mindlin & Deresiewicz 1953",
        .needs = {"hertz_mindlin"},
+       .needsReason = "it acts through the contact model",
        .materialKeys = {{
            {.key = "sliding_friction",
             .field = field<&Material::slidingFriction>(),
@@ -194,7 +195,8 @@ const std::vector<EffectRow>& effectTable() {
        .isActive = [](const Effects& e) { return e.slidingFriction.has_value(); }},
       {.name = "rolling_friction",
        .doc = "constant-torque rolling resistance, torque mu_r R* F_n against the rolling velocity",
-       .needs = {"hertz_mindlin"},
+       .needs = {"hertz_mindlin", "sliding_friction"},
+       .needsReason = "it acts at contacts, and rolling needs tangential grip",
        .materialKeys = {{
            {.key = "rolling_friction",
             .field = field<&Material::rollingFriction>(),
@@ -209,6 +211,7 @@ const std::vector<EffectRow>& effectTable() {
        .doc = "Hamaker cohesion between spheres",
        .citation = "paper Eq. 3 (Hamaker 1937)",
        .needs = {"hertz_mindlin"},
+       .needsReason = "it acts through the contact model",
        .table = EffectTable::Required,
        .tableDocs = [] { return describeParams(vanDerWaalsParams()); },
        .activate =

@@ -21,6 +21,7 @@ struct EffectRow {
   std::string doc;
   std::string citation;
   std::vector<std::string> needs;    // effects that must be listed too
+  std::string needsReason;           // why, for the message when one is missing
   ParamTable<Material> materialKeys; // required on every [[materials]] entry when listed
   EffectTable table = EffectTable::None;
   std::vector<ParamDoc> (*tableDocs)() = nullptr; // rows of [name]

@@ -156,8 +156,8 @@ private:
     for (const auto& effect : dem::effectTable())
       for (const auto& needed : effect.needs)
         if (active(effect.name) && !active(needed))
-          root.fail("effects", "effect \"" + effect.name + "\" acts through the contact model; add \"" +
-                                   needed + "\" to effects");
+          root.fail("effects", "effect \"" + effect.name + "\" needs effect \"" + needed + "\" (" +
+                                   effect.needsReason + "); add \"" + needed + "\" to effects");
   }
 
   static std::string tableKeys(const dem::EffectRow& effect) {
