@@ -1,0 +1,201 @@
+// PeriodicCellParts: the parameters, helpers and studies of the periodic-cell suite
+// (harness/suites/PeriodicCellSuite.cpp, which runs the coupled comparison; the fixed-bed
+// permeability, resolution and re-tessellation studies are in PeriodicCellStudies.cpp). Internal
+// to the suite.
+#pragma once
+
+#include "dem/PackingGenerator.hpp"
+#include "dempnm/Permeability.hpp"
+#include "harness/Metrics.hpp"
+#include "harness/Output.hpp"
+#include "harness/Plot.hpp"
+#include "harness/Suite.hpp"
+#include "harness/comparison/CellMethods.hpp"
+#include "harness/comparison/CoupledRun.hpp"
+#include "harness/models/FluidModels.hpp"
+#include "harness/suites/Suites.hpp"
+#include "lbm/Permeability.hpp"
+#include "reference/kozeny_carman/kozeny_carman.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace harness::periodic_cell {
+
+using namespace comparison;
+
+struct SuiteParameters {
+  std::vector<double> reynolds{0.1, 1.0, 10.0, 100.0};
+  double resolution = 8.0;                         // LBM cells per diameter of the coupled runs
+  std::vector<double> staticResolutions{6, 8, 12}; // fixed-bed LBM permeability series
+  std::vector<double> dynamicResolutions;          // extra coupled LBM runs at retessellationRe
+  // Settle blocks and the window last at least so many particle relaxation times tau_p and so
+  // many fluid times (FlowPoint::fluidTime). Quick: a few tau_p and a fraction of a fluid time, so
+  // the four Re finish in minutes; the particles then move a small fraction of a diameter relative
+  // to each other and the PDFs sample one structure (stated in the report).
+  double blockRelaxationTimes = 3.0;
+  double blockFluidTimes = 0.1;
+  double windowRelaxationTimes = 6.0;
+  double windowFluidTimes = 0.25;
+  double windowSamples = 16.0; // samples in the window (also the sample spacing in blocks)
+  // DEM-PNM fluid step (exchange interval), in relaxation times; DEM-LBM exchanges every lattice
+  // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
+  double pnmStepRelaxationTimes = 0.2;
+  int maxSettleBlocks = 8;
+  // DEM-LBM: lattice steps at most to develop the flow through the initial packing at rest
+  // before the particles move (lbm::LbmFluidConfig::developFlowMaxSteps).
+  long long lbmDevelopMaxSteps = 1500;
+  double retessellationRe = 1.0;
+  std::size_t pdfBins = 40;
+};
+
+// Developer knobs (documented in the README): PERIODIC_CELL_RE="1,10" runs a subset of the Reynolds
+// numbers, PERIODIC_CELL_PARTS="static,coupled,retess" a subset of the parts.
+inline std::vector<double> envList(const char* name, std::vector<double> fallback) {
+  const char* v = std::getenv(name);
+  if (!v || !*v)
+    return fallback;
+  std::vector<double> out;
+  std::stringstream in(v);
+  std::string item;
+  while (std::getline(in, item, ','))
+    out.push_back(std::stod(item));
+  return out;
+}
+inline bool partEnabled(const std::string& part) {
+  const char* v = std::getenv("PERIODIC_CELL_PARTS");
+  return !v || !*v || std::string(v).find(part) != std::string::npos;
+}
+
+inline SuiteParameters parametersFor(bool quick) {
+  SuiteParameters p;
+  p.reynolds = envList("PERIODIC_CELL_RE", p.reynolds);
+  if (!quick) {
+    // Full: the paper's 40 cells per diameter; convergence at 10, 20, 30 (static and coupled).
+    p.resolution = 40.0;
+    p.staticResolutions = {10, 20, 30, 40};
+    p.dynamicResolutions = {10, 20, 30};
+    p.blockRelaxationTimes = 4.0;
+    p.blockFluidTimes = 0.5;
+    p.windowRelaxationTimes = 24.0;
+    p.windowFluidTimes = 2.0;
+    p.windowSamples = 64.0;
+    p.maxSettleBlocks = 10;
+    p.lbmDevelopMaxSteps = 40000;
+  }
+  if (const std::vector<double> n = envList("PERIODIC_CELL_N", {}); !n.empty())
+    p.resolution = n.front();
+  if (const std::vector<double> b = envList("PERIODIC_CELL_BLOCKS", {}); !b.empty())
+    p.maxSettleBlocks = static_cast<int>(b.front());
+  return p;
+}
+
+inline std::string reLabel(double re) {
+  return fmt::format("{:g}", re);
+}
+
+inline CaseResult costCase(const RunResult& r, const std::string& name) {
+  CaseResult c;
+  c.name = name;
+  c.method = r.method;
+  c.wall_s = r.wall_s;
+  c.cpu_s = r.cpu_s;
+  c.peak_rss_mb = r.peak_rss_mb;
+  c.effects = {"gravity", "hertz_mindlin", "sliding_friction", "fluid:" + r.method};
+  for (const auto& [k, v] : r.componentWall) {
+    c.effect_wall_s[k] = v;
+    c.metrics["s_per_simulated_s:" + k] = v / r.simulatedTime;
+  }
+  c.metrics["wall_s_per_simulated_s"] = r.wall_s / r.simulatedTime;
+  c.metrics["simulated_s"] = r.simulatedTime;
+  c.metrics["settle_s"] = r.settleTime;
+  c.metrics["steady"] = r.steady ? 1.0 : 0.0;
+  c.metrics["settle_blocks"] = r.settleBlocks;
+  c.metrics["samples"] = static_cast<double>(r.samples);
+  c.metrics["dem_steps"] = static_cast<double>(r.demSteps);
+  c.metrics["dem_time_step_s"] = r.demTimeStep;
+  c.metrics["fluid_time_step_s"] = r.fluidTimeStep;
+  c.metrics["mean_slip_m_s"] = r.meanSlip;
+  c.metrics["mean_force_z_n"] = r.meanForceZ;
+  c.metrics["measured_re"] = r.measuredReynolds;
+  c.metrics["apparent_permeability_m2"] = r.apparentPermeability;
+  for (const auto& [k, v] : r.diagnostics)
+    c.metrics["diag:" + k] = v;
+  return c;
+}
+
+struct Comparison {
+  double hellinger = 0, ks = 0, w1 = 0, forceRel = 0, permRel = 0;
+  metrics::Histogram a, b;
+};
+
+inline Comparison compare(const RunResult& test, const RunResult& ref, std::size_t bins) {
+  Comparison c;
+  const std::vector<double> va = fluctuation(test.vzRelative), vb = fluctuation(ref.vzRelative);
+  const std::vector<double> edges = metrics::commonEdges(va, vb, bins);
+  c.a = metrics::histogram(va, edges);
+  c.b = metrics::histogram(vb, edges);
+  c.hellinger = metrics::hellinger(c.a, c.b);
+  c.ks = metrics::kolmogorovSmirnov(va, vb);
+  c.w1 = metrics::wasserstein1(va, vb);
+  c.forceRel = metrics::relativeError(test.meanForceZ, ref.meanForceZ);
+  c.permRel = metrics::relativeError(test.apparentPermeability, ref.apparentPermeability);
+  return c;
+}
+
+inline double stdev(const std::vector<double>& v) {
+  const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  double s = 0.0;
+  for (double x : v)
+    s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size()));
+}
+
+// Spread of v' over the particles of the middle 60 % of the cell height only (the same <v> as
+// the whole sample): the pore network has fixed-pressure faces at z = 0 and L, so this tells a
+// boundary-layer effect from one of the whole bed; the periodic lattice has no such faces.
+inline double coreSpread(const RunResult& r, double side) {
+  const std::vector<double> all = fluctuation(r.vzRelative);
+  std::vector<double> core;
+  for (std::size_t i = 0; i < all.size() && i < r.zPosition.size(); ++i)
+    if (r.zPosition[i] > 0.2 * side && r.zPosition[i] < 0.8 * side)
+      core.push_back(all[i]);
+  return core.empty() ? 0.0 : stdev(core);
+}
+
+// One row of the coupled-runs table.
+inline std::string runRow(double re, const FlowPoint& flow, const CellParameters& cell, const RunResult& r,
+                          const CaseResult& c) {
+  return fmt::format(
+      "| {:g} | {:.4g} | {} | {} | {:.4g} | {} | {:.4g} | {:.4f} | {:.4g} | {:.4g} | {:.1f} | {:.4g} |\n", re,
+      flow.viscosity, r.method, r.steady ? "yes" : "no", r.settleTime, r.samples, r.measuredReynolds,
+      r.meanForceZ / cell.buoyantWeight(), c.metrics.at("vprime_std"), c.metrics.at("vprime_std_core"),
+      r.wall_s, r.wall_s / r.simulatedTime);
+}
+
+inline std::vector<double> centres(const metrics::Histogram& h) {
+  std::vector<double> c;
+  for (std::size_t i = 0; i + 1 < h.edges.size(); ++i)
+    c.push_back(0.5 * (h.edges[i] + h.edges[i + 1]));
+  return c;
+}
+
+RunControl controlFor(const SuiteParameters& p, const FlowPoint& flow, int threads);
+void staticPermeability(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                        const dem::Packing& packing, SuiteResult& out, std::ostringstream& md);
+void resolutionStudy(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                     const dem::Scene& scene, std::optional<RunResult> finest, SuiteResult& out,
+                     std::ostringstream& md);
+void retessellationStudy(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                         const dem::Scene& scene, SuiteResult& out, std::ostringstream& md);
+
+} // namespace harness::periodic_cell

@@ -1,0 +1,238 @@
+// PeriodicCellStudies: the periodic-cell suite's fixed-bed permeability of the initial packing
+// (both methods, the LBM at several resolutions with a Richardson extrapolation), its resolution
+// study and its re-tessellation study (design in harness/suites/PeriodicCellSuite.cpp).
+#include "harness/suites/PeriodicCellParts.hpp"
+
+namespace harness::periodic_cell {
+
+RunControl controlFor(const SuiteParameters& p, const FlowPoint& flow, int threads) {
+  RunControl c;
+  // Blocks and window long enough for the particles (tau_p) and for the pore flow (fluidTime).
+  c.blockDuration =
+      std::max(p.blockRelaxationTimes * flow.relaxationTime, p.blockFluidTimes * flow.fluidTime);
+  c.windowDuration =
+      std::max(p.windowRelaxationTimes * flow.relaxationTime, p.windowFluidTimes * flow.fluidTime);
+  c.sampleInterval = c.windowDuration / p.windowSamples;
+  c.maxSettleBlocks = p.maxSettleBlocks;
+  c.threads = threads;
+  return c;
+}
+
+void staticPermeability(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                        const dem::Packing& packing, SuiteResult& out, std::ostringstream& md) {
+  md << "### Fixed-bed permeability of the initial packing (Stokes limit)\n\n"
+     << "PNM: periodic in x, y, inlet/outlet in z (as in the coupled runs); LBM: fully periodic, body "
+        "force "
+        "(TRT, Bouzidi). k/d^2 with k = mu U_s / |grad p|.\n\n| method | cells/d | k/d^2 | wall (s) "
+        "|\n|---|---|---|---|\n";
+  dem::PermeabilityProblem prob;
+  prob.packing = packing;
+  prob.axis = 2;
+  prob.viscosity = 1.0e-3;
+  prob.density = cell.fluidDensity;
+  dem::PermeabilityProblem pnmProb = prob;
+  pnmProb.packing.periodic = {true, true, false};
+  std::vector<double> res, kl;
+  double kPnm = 0.0;
+  try {
+    const dem::PermeabilityResult r = fluidPermeability("pnm", pnmProb, dempnm::PnmOptions{});
+    kPnm = r.k_over_d2;
+    CaseResult c;
+    c.name = "static k pnm";
+    c.method = "pnm";
+    c.metrics["k_over_d2"] = r.k_over_d2;
+    c.metrics["porosity"] = r.porosity;
+    c.wall_s = r.wall_s;
+    out.cases.push_back(c);
+    md << fmt::format("| pnm | - | {:.5g} | {:.3g} |\n", r.k_over_d2, r.wall_s);
+  } catch (const std::exception& e) {
+    md << "| pnm | - | error: `" << e.what() << "` | |\n";
+  }
+  for (double n : p.staticResolutions) {
+    try {
+      lbm::LbmOptions o;
+      o.resolution = n;
+      o.threads = context.threads;
+      o.tolerance = 1e-5;
+      const dem::PermeabilityResult r = fluidPermeability("lbm", prob, o);
+      CaseResult c;
+      c.name = fmt::format("static k lbm N={:g}", n);
+      c.method = "lbm";
+      c.params["cells_per_diameter"] = n;
+      c.metrics["k_over_d2"] = r.k_over_d2;
+      c.wall_s = r.wall_s;
+      if (kPnm > 0.0)
+        c.metrics["pnm_rel_error"] = metrics::relativeError(kPnm, r.k_over_d2);
+      out.cases.push_back(c);
+      res.push_back(n);
+      kl.push_back(r.k_over_d2);
+      md << fmt::format("| lbm | {:g} | {:.5g} | {:.3g} |\n", n, r.k_over_d2, r.wall_s);
+      out.datasets.push_back(
+          {fmt::format("/periodic_cell/static/lbm_N{:g}_k_over_d2", n), {r.k_over_d2}, {}, "1"});
+    } catch (const std::exception& e) {
+      md << fmt::format("| lbm | {:g} | error: `{}` | |\n", n, e.what());
+    }
+  }
+  if (res.size() >= 2) {
+    const double last = kl.back();
+    std::vector<double> change;
+    for (double k : kl)
+      change.push_back(std::fabs(k - last) / last);
+    md << fmt::format("\nLBM change from N = {:g} to N = {:g}: {:.2f} %.", res[res.size() - 2], res.back(),
+                      100.0 * change[change.size() - 2]);
+    if (kPnm > 0.0)
+      md << fmt::format(" PNM vs finest LBM: {:.1f} %.", 100.0 * std::fabs(kPnm - last) / last);
+    md << "\n";
+    const std::optional<metrics::Extrapolation> ex =
+        res.size() >= 3 ? metrics::richardson(res, kl) : std::nullopt;
+    if (ex) {
+      CaseResult c;
+      c.name = "static k lbm extrapolated";
+      c.method = "lbm";
+      c.metrics["k_over_d2"] = ex->value;
+      c.metrics["observed_order"] = ex->order;
+      const auto at = std::find(res.begin(), res.end(), p.resolution);
+      if (at != res.end()) {
+        const double kCoupled = kl[static_cast<std::size_t>(at - res.begin())];
+        c.metrics["lbm_error_at_coupled_resolution"] = kCoupled / ex->value - 1.0;
+      }
+      if (kPnm > 0.0)
+        c.metrics["pnm_rel_error"] = kPnm / ex->value - 1.0;
+      out.cases.push_back(c);
+      md << fmt::format(
+          "Richardson extrapolation of the three finest (k = k_inf + C N^-p): observed order p = "
+          "{:.2f}, k_inf/d^2 = {:.5g}",
+          ex->order, ex->value);
+      if (c.metrics.count("lbm_error_at_coupled_resolution"))
+        md << fmt::format("; the LBM at the coupled runs' {:g} cells/d is {:+.1f} % off it", p.resolution,
+                          100.0 * c.metrics["lbm_error_at_coupled_resolution"]);
+      if (kPnm > 0.0)
+        md << fmt::format(", the PNM {:+.1f} %", 100.0 * c.metrics["pnm_rel_error"]);
+      md << ". This is how much of a PNM-LBM permeability difference in the coupled runs may be LBM "
+            "discretisation error.\n";
+    } else if (res.size() >= 3) {
+      md << "The three finest LBM values are not in the asymptotic range (their differences change sign or "
+            "the order is outside [0.3, 4]): no extrapolation.\n";
+    }
+    PlotSpec conv;
+    conv.name = "periodic-cell-lbm-convergence";
+    conv.title = "Fixed-bed permeability vs LBM resolution";
+    conv.xLabel = "cells per diameter";
+    conv.yLabel = "k / d^2";
+    conv.series = {{"DEM-LBM (TRT, Bouzidi)", res, kl, {}, "linepoints"}};
+    if (kPnm > 0.0)
+      conv.lines.push_back({kPnm, false, "PNM (Thompson-Fogler)"});
+    if (ex)
+      conv.lines.push_back({ex->value, false, fmt::format("LBM extrapolated (order {:.2f})", ex->order)});
+    conv.lines.push_back(
+        {reference::kozeny_carman::permeabilityOverD2(dem::porosity(packing)), false, "Kozeny-Carman"});
+    conv.caption = "Stokes permeability of the initial packing against LBM resolution, with the PNM, the "
+                   "Richardson extrapolation of the LBM series (when in the asymptotic range) and "
+                   "Kozeny-Carman at the packing's porosity (reference/kozeny_carman).";
+    out.plots.push_back(makePlot(conv, context.outDir));
+  }
+}
+
+// Coupled DEM-LBM at retessellationRe on coarser lattices against the main resolution: how the
+// LBM reference itself moves with resolution (measured Re, apparent permeability, v' spread and the
+// distances to the finest run).
+void resolutionStudy(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                     const dem::Scene& scene, std::optional<RunResult> finest, SuiteResult& out,
+                     std::ostringstream& md) {
+  const FlowPoint flow = flowPointFor(cell, p.retessellationRe);
+  const RunControl control = controlFor(p, flow, context.threads);
+  md << "\n### DEM-LBM convergence with resolution (coupled, Re = " << p.retessellationRe << ")\n\n";
+  try {
+    if (!finest) {
+      LbmSettings ls;
+      ls.resolution = p.resolution;
+      ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
+      finest = runCoupled(scene, cell, flow, lbmMethod(cell, flow, ls), control);
+    }
+    md << "| cells/d | measured Re | k_app (m^2) | std v' | hellinger vs finest | ks vs finest | wall (s) "
+          "|\n"
+          "|---|---|---|---|---|---|---|\n";
+    std::vector<double> ns, ks;
+    for (double n : p.dynamicResolutions) {
+      LbmSettings ls;
+      ls.resolution = n;
+      ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
+      const RunResult r = runCoupled(scene, cell, flow, lbmMethod(cell, flow, ls), control);
+      const Comparison cmp = compare(r, *finest, p.pdfBins);
+      CaseResult c = costCase(r, fmt::format("lbm resolution N={:g} Re={:g}", n, p.retessellationRe));
+      c.params = {{"re", p.retessellationRe}, {"cells_per_diameter", n}};
+      c.metrics["hellinger"] = cmp.hellinger;
+      c.metrics["ks"] = cmp.ks;
+      c.metrics["wasserstein1"] = cmp.w1;
+      c.metrics["permeability_rel_error"] = cmp.permRel;
+      c.reference = ReferenceValue{finest->apparentPermeability,
+                                   fmt::format("DEM-LBM at {:g} cells/d_p", p.resolution)};
+      out.cases.push_back(c);
+      md << fmt::format("| {:g} | {:.4g} | {:.4g} | {:.4g} | {:.4f} | {:.4f} | {:.1f} |\n", n,
+                        r.measuredReynolds, r.apparentPermeability, stdev(fluctuation(r.vzRelative)),
+                        cmp.hellinger, cmp.ks, r.wall_s);
+      ns.push_back(n);
+      ks.push_back(r.apparentPermeability);
+    }
+    md << fmt::format("| {:g} | {:.4g} | {:.4g} | {:.4g} | 0 | 0 | {:.1f} |\n", p.resolution,
+                      finest->measuredReynolds, finest->apparentPermeability,
+                      stdev(fluctuation(finest->vzRelative)), finest->wall_s);
+    ns.push_back(p.resolution);
+    ks.push_back(finest->apparentPermeability);
+    PlotSpec conv;
+    conv.name = "periodic-cell-lbm-dynamic-convergence";
+    conv.title = "Coupled DEM-LBM: apparent permeability vs resolution";
+    conv.xLabel = "cells per diameter";
+    conv.yLabel = "k_app = mu U_s / G (m^2)";
+    conv.series = {{"DEM-LBM", ns, ks, {}, "linepoints"}};
+    conv.caption = "Apparent permeability of the quasi-steady coupled cell against LBM resolution.";
+    out.plots.push_back(makePlot(conv, context.outDir));
+  } catch (const std::exception& e) {
+    md << "**The resolution study stopped with an error:** `" << e.what() << "`\n";
+  }
+}
+
+void retessellationStudy(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                         const dem::Scene& scene, SuiteResult& out, std::ostringstream& md) {
+  const FlowPoint flow = flowPointFor(cell, p.retessellationRe);
+  RunControl control = controlFor(p, flow, context.threads);
+  PnmSettings threshold, every;
+  threshold.fluidTimeStep = every.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
+  every.retessellationFraction = 0.0;
+  md << "\n### Re-tessellation policy (DEM-PNM, Re = " << p.retessellationRe << ")\n\n";
+  try {
+    std::cerr << "periodic-cell: re-tessellation study at Re = " << p.retessellationRe << "\n";
+    const RunResult a = runCoupled(scene, cell, flow, pnmMethod(cell, flow, threshold), control);
+    const RunResult b = runCoupled(scene, cell, flow, pnmMethod(cell, flow, every), control);
+    const Comparison cmp = compare(a, b, p.pdfBins);
+    CaseResult c = costCase(a, "retessellation threshold vs every step");
+    c.method = "pnm";
+    c.params = {{"re", p.retessellationRe}, {"retessellation_fraction", threshold.retessellationFraction}};
+    c.metrics["hellinger"] = cmp.hellinger;
+    c.metrics["ks"] = cmp.ks;
+    c.metrics["wasserstein1"] = cmp.w1;
+    c.metrics["force_rel_error"] = cmp.forceRel;
+    c.metrics["permeability_rel_error"] = cmp.permRel;
+    const double fa = a.componentWall.count("fluid") ? a.componentWall.at("fluid") : a.wall_s;
+    const double fb = b.componentWall.count("fluid") ? b.componentWall.at("fluid") : b.wall_s;
+    c.metrics["fluid_wall_s_threshold"] = fa;
+    c.metrics["fluid_wall_s_every_step"] = fb;
+    c.metrics["fluid_time_saved_fraction"] = 1.0 - fa / fb;
+    c.reference = ReferenceValue{b.apparentPermeability, "DEM-PNM re-tessellating every fluid step"};
+    out.cases.push_back(c);
+    CaseResult d = costCase(b, "retessellation every step");
+    d.params = {{"re", p.retessellationRe}, {"retessellation_fraction", 0.0}};
+    out.cases.push_back(d);
+    md << fmt::format(
+        "Threshold {:g} R against every fluid step: Hellinger {:.4f}, KS {:.4f}, W1 {:.4g}, mean "
+        "force {:.3g} %, apparent permeability {:.3g} %; fluid wall time {:.3g} s against {:.3g} s "
+        "({:.0f} % saved), whole run {:.3g} s against {:.3g} s.\n",
+        threshold.retessellationFraction, cmp.hellinger, cmp.ks, cmp.w1, 100.0 * cmp.forceRel,
+        100.0 * cmp.permRel, fa, fb, 100.0 * (1.0 - fa / fb), a.wall_s, b.wall_s);
+  } catch (const std::exception& e) {
+    md << "**The re-tessellation study stopped with an error:** `" << e.what() << "`\n";
+    std::cerr << "periodic-cell: re-tessellation study: " << e.what() << "\n";
+  }
+}
+
+} // namespace harness::periodic_cell
