@@ -13,6 +13,7 @@ add_library(porebench_harness STATIC
   SceneReader.cpp
   SceneChecks.cpp
   models/FluidModels.cpp
+  SceneOverrides.cpp
   Json.cpp
   Output.cpp
   OutputH5.cpp

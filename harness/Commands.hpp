@@ -21,8 +21,9 @@ constexpr int kExitCasesFailed = 4;
 struct RunCommandOptions {
   std::filesystem::path scene;
   std::optional<std::string> fluid;
-  std::filesystem::path outDir; // empty: out/<scene stem>
-  int threads = 0;              // 0: OpenMP default
+  std::vector<std::string> assignments; // `--set KEY=VALUE`, in order (harness/SceneOverrides.hpp)
+  std::filesystem::path outDir;         // empty: out/<scene stem>
+  int threads = 0;                      // 0: OpenMP default
 };
 int runCommand(const RunCommandOptions& options);
 

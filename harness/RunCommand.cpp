@@ -1,4 +1,4 @@
-// RunCommand: `porebench run SCENE.toml [--fluid pnm|lbm] [--out DIR] [--threads N]`.
+// RunCommand: `porebench run SCENE.toml [--fluid pnm|lbm] [--set KEY=VALUE]... [--out DIR] [--threads N]`.
 // Read and validate the scene and build the simulation first; only then create DIR and write
 // result.h5/.xdmf (samples), particles.csv (final state) and summary.json (one case).
 #include "harness/Builder.hpp"
@@ -6,6 +6,7 @@
 #include "harness/Output.hpp"
 #include "harness/OutputParticles.hpp"
 #include "harness/Progress.hpp"
+#include "harness/SceneOverrides.hpp"
 #include "harness/SceneReader.hpp"
 
 #include <H5Cpp.h>
@@ -37,9 +38,16 @@ int runCommand(const RunCommandOptions& o) {
   const int threads = applyThreads(o.threads);
   SceneFile file;
   std::unique_ptr<dem::Simulation> sim;
+  SceneReadOptions readOptions;
+  readOptions.fluidOverride = o.fluid;
   try {
-    SceneReadOptions readOptions;
-    readOptions.fluidOverride = o.fluid;
+    for (const auto& assignment : o.assignments)
+      readOptions.overrides.push_back(parseAssignment(assignment));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
     file = readSceneFile(o.scene, readOptions);
     sim = buildSimulation(file.scene, BuildOptions{o.threads});
   } catch (const SceneError& e) {

@@ -14,12 +14,13 @@ class SceneError : public std::runtime_error {
 public:
   SceneError(std::string file, int line, std::string table, std::string key, const std::string& problem)
       : std::runtime_error(compose(file, line, table, key, problem)), file_(std::move(file)), line_(line),
-        table_(std::move(table)), key_(std::move(key)) {}
+        table_(std::move(table)), key_(std::move(key)), problem_(problem) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; } // 1-based; 0 when the problem has no line (a missing table)
-  const std::string& table() const { return table_; } // e.g. "materials[0]", "" for the top level
-  const std::string& key() const { return key_; }     // "" when the problem is the table itself
+  const std::string& table() const { return table_; }     // e.g. "materials[0]", "" for the top level
+  const std::string& key() const { return key_; }         // "" when the problem is the table itself
+  const std::string& problem() const { return problem_; } // what is wrong, without the location
 
 private:
   static std::string compose(const std::string& file, int line, const std::string& table,
@@ -35,6 +36,7 @@ private:
   int line_;
   std::string table_;
   std::string key_;
+  std::string problem_;
 };
 
 } // namespace harness

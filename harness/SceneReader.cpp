@@ -5,6 +5,7 @@
 #include "dem/PackingGenerator.hpp"
 #include "dem/PackingIo.hpp"
 #include "harness/SceneChecks.hpp"
+#include "harness/SceneOverrides.hpp"
 #include "harness/TomlTable.hpp"
 
 #include <fmt/format.h>
@@ -503,7 +504,12 @@ SceneFile parseSceneFile(const std::string& text, const std::string& sourceName,
     const int line = static_cast<int>(e.location().line());
     throw SceneError(sourceName, line, "", "", std::string("TOML syntax error: ") + e.what());
   }
-  return Reader(sourceName, baseDir, options).read(root, text);
+  const auto applied = applyOverrides(root, options.overrides, sourceName);
+  try {
+    return Reader(sourceName, baseDir, options).read(root, text + overridesAsComments(options.overrides));
+  } catch (const SceneError& e) {
+    throw nameOverride(e, applied);
+  }
 }
 
 SceneFile readSceneFile(const fs::path& file, const SceneReadOptions& options) {

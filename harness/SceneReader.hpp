@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace harness {
@@ -61,6 +62,9 @@ struct SceneFile {
 struct SceneReadOptions {
   // `--fluid`: replaces [fluid] model (its table must then be present if the model needs one).
   std::optional<std::string> fluidOverride;
+  // `--set KEY=VALUE` and suite sweeps: (key path, TOML literal) applied to the parsed file
+  // before it is read, so they are checked like the file's keys (harness/SceneOverrides.hpp).
+  std::vector<std::pair<std::string, std::string>> overrides;
 };
 
 // Reads and validates `file`. CSV particle files are resolved relative to the scene's folder.

@@ -1,8 +1,9 @@
 // porebench: the command line of the DEM-PNM / DEM-LBM validation and benchmarking harness.
 //
 // Sample runs (from the repository root, after `cmake --build --preset release`):
-//   build/release/harness/porebench run cases/restitution_drop.toml --out out/drop
-//   build/release/harness/porebench run cases/settling_bed.toml --threads 2      (* about a minute)
+//   build/release/harness/porebench run cases/dem/restitution_drop.toml --out out/drop
+//   build/release/harness/porebench run cases/dem/two_spheres.toml --set materials.0.restitution=0.3
+//   build/release/harness/porebench run cases/dem/settling_bed.toml --threads 2  (* about a minute)
 //   build/release/harness/porebench suite quick --out report-quick             (the README's first command)
 //   build/release/harness/porebench suite all --quick
 //   build/release/harness/porebench permeability --packing bed.csv --box 0,0,0,0.01,0.01,0.01 --periodic x,y
@@ -60,6 +61,14 @@ int main(int argc, char** argv) {
     fluidNames += (fluidNames.empty() ? "" : "|") + name;
   runCmd->add_option("--fluid", runFluid,
                      "fluid model, replacing the scene's [fluid] model (" + fluidNames + ")");
+  runCmd
+      ->add_option("--set", run.assignments,
+                   "replace one scene value before the scene is read, checked like the file's own keys "
+                   "(repeatable; KEY is the path of keys joined by dots, a number selects an array entry; "
+                   "VALUE is a TOML literal, strings in quotes), e.g. --set materials.0.restitution=0.9 "
+                   "--set run.duration=0.01 --set 'fluid.model=\"pnm\"'")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
   runCmd->add_option("--out", run.outDir, "output folder (default out/<scene name>)");
   runCmd->add_option("--threads", run.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::NonNegativeNumber);

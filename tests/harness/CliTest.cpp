@@ -162,6 +162,42 @@ TEST(Cli, HelpOnEveryCommand) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, SetOverridesSceneValues) {
+  const fs::path dir = scratch("set");
+  std::ofstream(dir / "drop.toml") << kScene;
+  const fs::path out = dir / "out";
+  const Result r = porebench("run " + (dir / "drop.toml").string() +
+                                 " --set run.duration=0.001 --set output.hdf5=false --set "
+                                 "materials.0.restitution=0.9 --out " +
+                                 out.string() + " --threads 1",
+                             dir);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(fs::exists(out / "result.h5"));
+  std::ifstream in(out / "summary.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto cases = harness::casesFromSummary(harness::Json::parse(text.str()));
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_EQ(cases[0].params.at("duration_s"), 0.001);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, BadSetExitsTwoNamesTheOverrideAndWritesNothing) {
+  const fs::path dir = scratch("bad_set");
+  std::ofstream(dir / "drop.toml") << kScene;
+  const fs::path out = dir / "out";
+  for (const std::string set : {"materials.0.restitutoin=0.9", "run.duration=soon", "run.duration"}) {
+    const Result r =
+        porebench("run " + (dir / "drop.toml").string() + " --set " + set + " --out " + out.string(), dir);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("--set " + set), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << set;
+  }
+  const Result help = porebench("run --help", dir);
+  EXPECT_NE(help.output.find("--set KEY=VALUE"), std::string::npos) << help.output;
+  fs::remove_all(dir);
+}
+
 TEST(Cli, GoodRunWritesEveryFileCompletely) {
   const fs::path dir = scratch("good");
   std::ofstream(dir / "drop.toml") << kScene;
