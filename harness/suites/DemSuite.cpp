@@ -1,16 +1,20 @@
 // DemSuite: `porebench suite dem` — DEM checks against closed forms, seconds in --quick mode.
-//  1. Head-on restitution: two equal spheres, Hertz + restitution damping only; measured
+// The scenes are files of cases/dem/ (a user runs each alone with `porebench run`); the sweeps,
+// references and tolerances are cases/dem/suite.toml. This file holds what is not data: how each
+// case is measured and compared.
+//  1. Head-on restitution: two equal spheres (cases/dem/two_spheres.toml, the set e and the time
+//     step as overrides), Hertz + restitution damping only; measured
 //     e = -(relative normal velocity after)/(before) against the set e (tolerance 2 %: the
 //     issue's target; the damping law makes e velocity independent, reference/hertz/SOURCE.md).
 //     The RK4 integral of the same law (reference::hertz::simulateCollision) is shown beside it.
-//  2. Sphere dropped on a plane wall (cases/restitution_drop.toml through the scene reader):
+//  2. Sphere dropped on a plane wall (cases/dem/restitution_drop.toml):
 //     rebound over impact speed against the set e, 2 %; gravity acts during the contact, a bias
 //     of order g t_c / v (about 1 % here), stated in the report.
-//  3. Elastic Hertz contact duration for several impact speeds against
+//  3. Elastic Hertz contact duration for several impact speeds (two_spheres.toml at e = 1) against
 //     t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5) (Johnson 1985 §11.4; reference/hertz), 2 % (the issue's
 //     target; dt = t_c/100, touching and separating instants interpolated in the gap).
-//  4. Gravity settling of a bed (cases/settling_bed_quick.toml; full mode: the 3 500-sphere
-//     benchmark bed cases/settling_bed.toml): kinetic energy against time (plot), rest criterion
+//  4. Gravity settling of a bed (cases/dem/settling_bed_quick.toml; full mode: the 3 500-sphere
+//     benchmark bed cases/dem/settling_bed.toml): kinetic energy against time (plot), rest criterion
 //     KE_end / KE_peak <= 1e-4 (speeds below 1 % of the peak), and the porosity of the bed's
 //     interior (two diameters away from floor and surface) against the range of random packings
 //     of frictional spheres, 0.36 (random close packing, Scott & Kilgour 1969) to 0.46 (random loose
@@ -20,7 +24,7 @@
 #include "harness/Output.hpp"
 #include "harness/Plot.hpp"
 #include "harness/Report.hpp"
-#include "harness/SceneReader.hpp"
+#include "harness/suites/CaseFiles.hpp"
 #include "harness/suites/Suites.hpp"
 #include "reference/hertz/hertz.hpp"
 
@@ -34,38 +38,74 @@ namespace harness {
 
 namespace {
 
-constexpr double kRadius = 1e-3;    // m
-constexpr double kDensity = 2500.0; // kg/m^3
-constexpr double kYoung = 1e7;      // Pa
-constexpr double kPoisson = 0.3;
+const std::string kTwoSpheres = "dem/two_spheres.toml";
 
-double sphereMass(double r) {
-  return kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-}
-
-// Reduced quantities of two equal spheres (reference/hertz).
-struct Pair {
-  double mStar = sphereMass(kRadius) / 2.0;
-  double rStar = kRadius / 2.0;
-  double eStar = reference::hertz::effectiveModulus(kYoung, kPoisson, kYoung, kPoisson);
+// cases/dem/suite.toml.
+struct Sweeps {
+  std::vector<double> restitutions;
+  double impactSpeed = 0.0, restitutionSteps = 0.0, restitutionTolerance = 0.0;
+  double wallTolerance = 0.0;
+  std::vector<double> speeds;
+  double durationSteps = 0.0, durationTolerance = 0.0;
+  std::string settlingScene;
+  double restRatio = 0.0, porosity = 0.0, porosityTolerance = 0.0;
 };
 
+Sweeps readSweeps(bool quick) {
+  const SuiteData data("dem/suite.toml");
+  const TomlTable root = data.table();
+  const auto section = [&root](const std::string& key) {
+    if (auto t = root.optTable(key))
+      return *t;
+    root.fail("", "missing table [" + key + "]");
+  };
+  const std::string q = quick ? "_quick" : "";
+  Sweeps w;
+  const TomlTable e = section("restitution");
+  w.restitutions = e.numberList("restitutions" + q, NumberRange::openClosed(0.0, 1.0));
+  e.declare(quick ? "restitutions" : "restitutions_quick");
+  w.impactSpeed = e.number("impact_speed", NumberRange::positive());
+  w.restitutionSteps = e.number("steps_per_contact", NumberRange::positive());
+  w.restitutionTolerance = e.number("tolerance", NumberRange::positive());
+  e.finish();
+  const TomlTable wall = section("wall_rebound");
+  w.wallTolerance = wall.number("tolerance", NumberRange::positive());
+  wall.finish();
+  const TomlTable tc = section("contact_duration");
+  w.speeds = tc.numberList("impact_speeds" + q, NumberRange::positive());
+  tc.declare(quick ? "impact_speeds" : "impact_speeds_quick");
+  w.durationSteps = tc.number("steps_per_contact", NumberRange::positive());
+  w.durationTolerance = tc.number("tolerance", NumberRange::positive());
+  tc.finish();
+  const TomlTable bed = section("settling");
+  w.settlingScene = bed.string("scene" + q);
+  bed.declare(quick ? "scene" : "scene_quick");
+  w.restRatio = bed.number("rest_ratio", NumberRange::positive());
+  w.porosity = bed.number("porosity", NumberRange::open(0.0, 1.0));
+  w.porosityTolerance = bed.number("porosity_tolerance", NumberRange::positive());
+  bed.finish();
+  root.finish();
+  return w;
+}
+
+// Reduced quantities of the two equal spheres of two_spheres.toml (reference/hertz).
+struct Pair {
+  double radius = 0.0, mStar = 0.0, rStar = 0.0, eStar = 0.0;
+};
+
+Pair pairOf(const dem::Scene& s) {
+  const dem::Material& m = s.materials.at(0);
+  const double r = s.particles.at(0).radius;
+  return {r, m.density * 4.0 / 3.0 * std::numbers::pi * r * r * r / 2.0, r / 2.0,
+          reference::hertz::effectiveModulus(m.youngModulus, m.poissonRatio, m.youngModulus, m.poissonRatio)};
+}
+
+// two_spheres.toml at restitution e, approach speed `speed` and time step `timeStep`.
 dem::Scene twoSphereScene(double restitution, double speed, double timeStep) {
-  dem::Scene s;
-  s.sourcePath = "(suite dem: two-sphere collision)";
-  s.domain.box = {{-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01}};
-  s.materials.push_back({"glass", kDensity, kYoung, kPoisson, restitution, 0.0, 0.0});
-  dem::ParticleInit a, b;
-  a.radius = b.radius = kRadius;
-  a.position = {-kRadius * 1.05, 0.0, 0.0};
-  b.position = {kRadius * 1.05, 0.0, 0.0};
-  a.velocity = {speed / 2.0, 0.0, 0.0};
-  b.velocity = {-speed / 2.0, 0.0, 0.0};
-  s.particles = {a, b};
-  s.effects.hertzMindlin = dem::HertzMindlinEffect{};
-  s.run.timeStep = timeStep;
-  s.run.duration = 1.0;
-  return s;
+  const std::vector<dem::Vec3> velocities{{speed / 2.0, 0.0, 0.0}, {-speed / 2.0, 0.0, 0.0}};
+  return loadCase(kTwoSpheres, {{"materials.0.restitution", tomlLiteral(restitution)},
+                                {"particles.0.velocities", tomlLiteral(velocities)},
+                                {"run.time_step", tomlLiteral(timeStep)}});
 }
 
 // Pair collisions: the overlap guard at 10 % of the radius (the largest overlap here is 4 % at
@@ -153,19 +193,19 @@ public:
   SuiteResult run(const SuiteContext& context) override {
     SuiteResult r;
     r.suite = name();
-    restitution(context, r);
-    wallDrop(context, r);
-    contactDuration(context, r);
-    settling(context, r);
+    const Sweeps sweeps = readSweeps(context.quick);
+    const Pair pair = pairOf(loadCase(kTwoSpheres));
+    restitution(context, sweeps, pair, r);
+    wallDrop(sweeps, r);
+    contactDuration(context, sweeps, pair, r);
+    settling(context, sweeps, r);
     return r;
   }
 
 private:
-  void restitution(const SuiteContext& ctx, SuiteResult& r) {
-    const std::vector<double> targets = ctx.quick ? std::vector<double>{0.3, 0.7, 0.95}
-                                                  : std::vector<double>{0.1, 0.3, 0.5, 0.7, 0.9, 0.95, 0.99};
-    const double speed = 0.5; // m/s approach speed
-    const Pair p;
+  void restitution(const SuiteContext& ctx, const Sweeps& w, const Pair& p, SuiteResult& r) {
+    const std::vector<double>& targets = w.restitutions;
+    const double speed = w.impactSpeed;
     const double tc = reference::hertz::contactDuration(p.mStar, p.rStar, p.eStar, speed);
     std::vector<double> measured, modelRk4;
     std::string table =
@@ -173,14 +213,14 @@ private:
         "|---|---|---|---|---|\n";
     for (double e : targets) {
       const Stopwatch clock;
-      dem::Simulation sim(twoSphereScene(e, speed, tc / 200.0), pairOptions());
+      dem::Simulation sim(twoSphereScene(e, speed, tc / w.restitutionSteps), pairOptions());
       const Collision col = collide(sim, speed);
       const double rk4 = reference::hertz::simulateCollision(p.mStar, p.rStar, p.eStar,
                                                              reference::hertz::betaFromRestitution(e), speed)
                              .restitution;
-      CaseResult c =
-          relativeCase(fmt::format("restitution e={:g}", e), col.restitution, e,
-                       "set value (damping from e, Tsuji-type Hertz dashpot; reference/hertz)", 0.02);
+      CaseResult c = relativeCase(fmt::format("restitution e={:g}", e), col.restitution, e,
+                                  "set value (damping from e, Tsuji-type Hertz dashpot; reference/hertz)",
+                                  w.restitutionTolerance);
       c.params = {{"e_set", e}, {"impact_speed_m_s", speed}, {"time_step_s", sim.timeStep()}};
       c.metrics["e_rk4_same_law"] = rk4;
       fillCost(c, sim, clock);
@@ -194,15 +234,15 @@ private:
     r.datasets.push_back({"/dem/restitution/e_measured", measured, {}, "1"});
     PlotSpec plot;
     plot.name = "dem-restitution";
-    plot.title = "Head-on restitution, two 2 mm spheres at 0.5 m/s";
+    plot.title = fmt::format("Head-on restitution, two {:g} mm spheres at {:g} m/s", 2e3 * p.radius, speed);
     plot.xLabel = "set restitution e (-)";
     plot.yLabel = "measured restitution (-)";
     plot.series = {{"set = measured", {0.0, 1.0}, {0.0, 1.0}, {}, "dashed"},
                    {"RK4 of the same contact law", targets, modelRk4, {}, "linepoints"},
                    {"porebench DEM", targets, measured, {}, "scatter"}};
-    plot.caption =
-        "Measured against set restitution (pair collisions, dt = t_c/200). Pass: within 2 % of the set "
-        "value.";
+    plot.caption = fmt::format("Measured against set restitution (pair collisions, dt = t_c/{:g}). Pass: "
+                               "within {:g} % of the set value.",
+                               w.restitutionSteps, 100.0 * w.restitutionTolerance);
     r.plots.push_back(makePlot(plot, ctx.outDir));
     r.markdown +=
         "### Head-on restitution\n\nTwo spheres (R = 1 mm, 2500 kg/m³, E = 10⁷ Pa, ν = 0.3) collide at "
@@ -210,9 +250,9 @@ private:
         table + "\n";
   }
 
-  void wallDrop(const SuiteContext& ctx, SuiteResult& r) {
+  void wallDrop(const Sweeps& w, SuiteResult& r) {
     const Stopwatch clock;
-    const dem::Scene scene = readScene(sourceDir() / "cases" / "restitution_drop.toml");
+    const dem::Scene scene = loadCase("dem/restitution_drop.toml");
     dem::Simulation sim(scene);
     const double e = scene.materials.at(static_cast<std::size_t>(scene.particles.at(0).material)).restitution;
     double vIn = 0.0, vOut = 0.0;
@@ -231,31 +271,28 @@ private:
     if (vOut == 0.0)
       throw std::runtime_error("restitution_drop: the sphere did not rebound within run.duration");
     CaseResult c = relativeCase(fmt::format("wall rebound e={:g}", e), vOut / vIn, e,
-                                "set value (cases/restitution_drop.toml)", 0.02);
+                                "set value (cases/dem/restitution_drop.toml)", w.wallTolerance);
     c.params = {{"e_set", e}, {"impact_speed_m_s", vIn}, {"time_step_s", sim.timeStep()}};
     fillCost(c, sim, clock);
     r.cases.push_back(c);
     r.markdown += fmt::format(
-        "### Sphere on a plane wall\n\n`cases/restitution_drop.toml` read by the scene "
+        "### Sphere on a plane wall\n\n`cases/dem/restitution_drop.toml` read by the scene "
         "reader: impact at {:.4f} m/s, rebound {:.4f} m/s, e = {:.4f} (set {:g}). Gravity acts "
         "during the contact, which lowers the ratio by a bias of order g t_c / v (about 1 %).\n\n",
         vIn, vOut, vOut / vIn, e);
-    (void)ctx;
   }
 
-  void contactDuration(const SuiteContext& ctx, SuiteResult& r) {
-    const std::vector<double> speeds =
-        ctx.quick ? std::vector<double>{0.1, 0.5} : std::vector<double>{0.02, 0.05, 0.1, 0.2, 0.5};
-    const Pair p;
+  void contactDuration(const SuiteContext& ctx, const Sweeps& w, const Pair& p, SuiteResult& r) {
+    const std::vector<double>& speeds = w.speeds;
     std::vector<double> measured, expected;
     for (double v : speeds) {
       const Stopwatch clock;
       const double tc = reference::hertz::contactDuration(p.mStar, p.rStar, p.eStar, v);
-      dem::Simulation sim(twoSphereScene(1.0, v, tc / 100.0), pairOptions());
+      dem::Simulation sim(twoSphereScene(1.0, v, tc / w.durationSteps), pairOptions());
       const Collision col = collide(sim, v);
-      CaseResult c =
-          relativeCase(fmt::format("Hertz contact duration v={:g} m/s", v), col.duration, tc,
-                       "t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5), Johnson 1985 §11.4 (reference/hertz)", 0.02);
+      CaseResult c = relativeCase(
+          fmt::format("Hertz contact duration v={:g} m/s", v), col.duration, tc,
+          "t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5), Johnson 1985 §11.4 (reference/hertz)", w.durationTolerance);
       c.params = {{"impact_speed_m_s", v}, {"time_step_s", sim.timeStep()}};
       c.metrics["elastic_restitution"] = col.restitution;
       fillCost(c, sim, clock);
@@ -272,17 +309,19 @@ private:
     plot.xLabel = "impact speed (m/s)";
     plot.yLabel = "contact duration (s)";
     plot.logX = plot.logY = true;
-    plot.series = {{"Hertz (Johnson 1985)", speeds, expected, {}, "line"},
-                   {"porebench DEM (dt = t_c/100)", speeds, measured, {}, "scatter"}};
-    plot.caption =
-        "Contact duration against impact speed; the Hertz law falls as v^(-1/5). Pass: within 2 %.";
+    plot.series = {
+        {"Hertz (Johnson 1985)", speeds, expected, {}, "line"},
+        {fmt::format("porebench DEM (dt = t_c/{:g})", w.durationSteps), speeds, measured, {}, "scatter"}};
+    plot.caption = fmt::format(
+        "Contact duration against impact speed; the Hertz law falls as v^(-1/5). Pass: within {:g} %.",
+        100.0 * w.durationTolerance);
     r.plots.push_back(makePlot(plot, ctx.outDir));
   }
 
-  void settling(const SuiteContext& ctx, SuiteResult& r) {
+  void settling(const SuiteContext& ctx, const Sweeps& w, SuiteResult& r) {
     const Stopwatch clock;
-    const std::string file = ctx.quick ? "settling_bed_quick.toml" : "settling_bed.toml";
-    const dem::Scene scene = readScene(sourceDir() / "cases" / file);
+    const std::string& file = w.settlingScene;
+    const dem::Scene scene = loadCase("dem/" + file);
     dem::SimulationOptions options;
     options.threads = ctx.threads;
     dem::Simulation sim(scene, options);
@@ -326,8 +365,8 @@ private:
                     {"particle_steps_per_s", static_cast<double>(steps * sim.size()) / clock.wallSeconds()}};
     rest.reference =
         ReferenceValue{0.0, "bed at rest: KE_end/KE_peak <= 1e-4 (speeds below 1 % of the peak)"};
-    rest.tolerance = 1e-4;
-    rest.pass = ratio <= 1e-4;
+    rest.tolerance = w.restRatio;
+    rest.pass = ratio <= w.restRatio;
     fillCost(rest, sim, clock);
     r.cases.push_back(rest);
 
@@ -337,12 +376,13 @@ private:
     bed.params = rest.params;
     bed.params["slab_bottom_m"] = zLo;
     bed.params["slab_top_m"] = zHi;
-    bed.metrics = {{"porosity", porosity}, {"bed_height_m", top}, {"abs_error", std::abs(porosity - 0.41)}};
-    bed.reference =
-        ReferenceValue{0.41, "random packings of frictional spheres 0.36 (RCP, Scott & Kilgour 1969) to "
-                             "0.46 (RLP, Onoda & Liniger 1990) [MEM]; absolute tolerance"};
-    bed.tolerance = 0.05;
-    bed.pass = std::abs(porosity - 0.41) <= 0.05;
+    bed.metrics = {
+        {"porosity", porosity}, {"bed_height_m", top}, {"abs_error", std::abs(porosity - w.porosity)}};
+    bed.reference = ReferenceValue{
+        w.porosity, "random packings of frictional spheres 0.36 (RCP, Scott & Kilgour 1969) to "
+                    "0.46 (RLP, Onoda & Liniger 1990) [MEM]; absolute tolerance"};
+    bed.tolerance = w.porosityTolerance;
+    bed.pass = std::abs(porosity - w.porosity) <= w.porosityTolerance;
     fillCost(bed, sim, clock);
     r.cases.push_back(bed);
 
@@ -355,14 +395,15 @@ private:
     plot.yLabel = "kinetic energy (J)";
     plot.logY = true;
     plot.series = {{"translational + rotational", t, ke, {}, "line"}};
-    plot.lines = {{peak * 1e-4, false, "rest criterion 1e-4 x peak"}};
+    plot.lines = {{peak * w.restRatio, false, "rest criterion 1e-4 x peak"}};
     plot.caption = "Kinetic energy of the bed during deposition and settling.";
     r.plots.push_back(makePlot(plot, ctx.outDir));
-    r.markdown += fmt::format("### Gravity settling\n\n`cases/{}`: {} spheres, {} steps of {:.3g} s. KE fell "
-                              "to {:.2e} of its peak; the "
-                              "interior porosity (z from {:.4f} to {:.4f} m) is {:.4f}. Effects: {}.\n\n",
-                              file, sim.size(), steps, sim.timeStep(), ratio, zLo, zHi, porosity,
-                              fmt::join(sim.activeEffects(), ", "));
+    r.markdown +=
+        fmt::format("### Gravity settling\n\n`cases/dem/{}`: {} spheres, {} steps of {:.3g} s. KE fell "
+                    "to {:.2e} of its peak; the "
+                    "interior porosity (z from {:.4f} to {:.4f} m) is {:.4f}. Effects: {}.\n\n",
+                    file, sim.size(), steps, sim.timeStep(), ratio, zLo, zHi, porosity,
+                    fmt::join(sim.activeEffects(), ", "));
   }
 };
 
