@@ -1,6 +1,7 @@
 // RunCommand: `porebench run SCENE.toml [--fluid pnm|lbm] [--set KEY=VALUE]... [--out DIR] [--threads N]`.
 // Read and validate the scene and build the simulation first; only then create DIR and write
-// result.h5/.xdmf (samples), particles.csv (final state) and summary.json (one case).
+// result.h5/.xdmf (samples), particles.csv (final state) and summary.json (one case; with a fluid
+// model also its mean fluid velocity and diagnostics, as metrics fluid_*).
 #include "harness/Builder.hpp"
 #include "harness/Commands.hpp"
 #include "harness/Output.hpp"
@@ -56,6 +57,10 @@ int runCommand(const RunCommandOptions& o) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << o.scene.string() << ": the DEM engine rejects this scene: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const dem::InstabilityError& e) {
+    // The engine checks the initial state too (e.g. an overlap beyond its limit at step 0).
+    std::cerr << "error: " << o.scene.string() << ": the initial state is unstable: " << e.what() << "\n";
+    return kExitRunFailed;
   }
 
   // Settling and attaching the fluid model come before anything is written: a fluid model that
@@ -131,8 +136,16 @@ int runCommand(const RunCommandOptions& o) {
                  {"settle_wall_s", settleWall},
                  {"output_samples", writer ? static_cast<double>(writer->samples()) : 0.0}};
     c.effects = sim->activeEffects();
-    if (!fluid.empty())
+    if (!fluid.empty()) {
       c.effects.push_back("fluid:" + fluid); // the fluid model is an effect too (design.md)
+      // The model's own figures, so a run can be checked against a reference (tests/harness).
+      const dem::Vec3 u = sim->fluidModel()->meanFluidVelocity();
+      c.metrics["fluid_mean_velocity_x_m_s"] = u.x;
+      c.metrics["fluid_mean_velocity_y_m_s"] = u.y;
+      c.metrics["fluid_mean_velocity_z_m_s"] = u.z;
+      for (const auto& [key, value] : sim->fluidModel()->diagnostics())
+        c.metrics["fluid_" + key] = value;
+    }
     for (const auto& [name, seconds] : sim->effectWallSeconds())
       c.effect_wall_s[name] = seconds;
     c.wall_s = clock.wallSeconds();

@@ -12,10 +12,14 @@ std::filesystem::path caseFile(const std::string& relative) {
   return sourceDir() / "cases" / relative;
 }
 
-dem::Scene loadCase(const std::string& relative, const SceneOverrideList& overrides) {
+SceneFile loadCaseFile(const std::string& relative, const SceneOverrideList& overrides) {
   SceneReadOptions options;
   options.overrides = overrides;
-  return readScene(caseFile(relative), options);
+  return readSceneFile(caseFile(relative), options);
+}
+
+dem::Scene loadCase(const std::string& relative, const SceneOverrideList& overrides) {
+  return loadCaseFile(relative, overrides).scene;
 }
 
 SuiteData::SuiteData(const std::string& relative) : file_(caseFile(relative).string()) {

@@ -11,6 +11,7 @@
 
 #include "dem/Scene.hpp"
 #include "harness/SceneOverrides.hpp"
+#include "harness/SceneReader.hpp"
 #include "harness/TomlTable.hpp"
 
 #include <filesystem>
@@ -22,8 +23,10 @@ namespace harness {
 // sourceDir()/cases/relative.
 std::filesystem::path caseFile(const std::string& relative);
 
-// Reads and validates cases/relative with `overrides` applied; throws SceneError.
+// Reads and validates cases/relative with `overrides` applied; throws SceneError. loadCase gives
+// the DEM scene, loadCaseFile also what the harness runs around it (fluid model, settling, output).
 dem::Scene loadCase(const std::string& relative, const SceneOverrideList& overrides = {});
+SceneFile loadCaseFile(const std::string& relative, const SceneOverrideList& overrides = {});
 
 // A parsed cases/<suite>/suite.toml. table() views the top level; call finish() on each table
 // read, as the scene reader does, to reject keys nobody reads.

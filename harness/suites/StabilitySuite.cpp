@@ -19,14 +19,20 @@
 //   dem_rayleigh_control_0p2      the same at 0.2 dt_Rayleigh as the control
 //   pnm_inertial_high_u           the inertial throat term (paper Eq. 5) at U = 20 m/s (Re ~ 3000)
 // --quick shrinks sizes and durations; the full mode runs larger systems and longer.
+//
+// The DEM scenes (dem_* and pnm_coupled_particles_leave_top) are files of cases/stability/, read
+// through harness/suites/CaseFiles; the full mode sets its larger sizes and longer durations as
+// overrides. The LBM and PNM cases are not scenes (a lattice Boltzmann solver, a unit conversion or
+// a fixed-bed permeability problem driven directly) and stay here.
 #include "dem/InstabilityError.hpp"
 #include "dem/PackingGenerator.hpp"
 #include "dem/Simulation.hpp"
 #include "dempnm/Permeability.hpp"
-#include "dempnm/PnmFluidModel.hpp"
+#include "harness/Builder.hpp"
 #include "harness/Suite.hpp"
-#include "harness/suites/Suites.hpp"
 #include "harness/models/FluidModels.hpp"
+#include "harness/suites/CaseFiles.hpp"
+#include "harness/suites/Suites.hpp"
 #include "lbm/LbmFluidModel.hpp"
 #include "lbm/Permeability.hpp"
 #include "lbm/Units.hpp"
@@ -114,27 +120,6 @@ dem::PermeabilityProblem simpleCubicProblem(double phi, double diameter, int cel
   problem.viscosity = 1.8e-5;
   problem.density = 1.2;
   return problem;
-}
-
-dem::Material glass() {
-  dem::Material m;
-  m.name = "glass";
-  m.density = 2500.0;
-  m.youngModulus = 1e7; // the paper's softened modulus (Table 1)
-  m.poissonRatio = 0.25;
-  m.restitution = 0.9;
-  m.slidingFriction = 0.2;
-  return m;
-}
-
-dem::Scene emptyScene(const dem::Box& box, std::array<bool, 3> periodic) {
-  dem::Scene s;
-  s.sourcePath = "stability-suite";
-  s.domain.box = box;
-  s.domain.periodic = periodic;
-  s.materials.push_back(glass());
-  s.effects.hertzMindlin = dem::HertzMindlinEffect{};
-  return s;
 }
 
 // --- LBM ---------------------------------------------------------------------------------------------
@@ -341,20 +326,13 @@ Verdict pnmInertialHighVelocity(CaseResult& c, bool quick) {
 // --- DEM ---------------------------------------------------------------------------------------------
 
 Verdict demLargeOverlap(CaseResult& c) {
-  const double r = 1e-3;
-  dem::Scene s = emptyScene({{-5 * r, -5 * r, -5 * r}, {5 * r, 5 * r, 5 * r}}, {false, false, false});
-  const double overlap = 0.3 * r;
-  dem::ParticleInit a, b;
-  a.position = {0, 0, 0};
-  b.position = {2 * r - overlap, 0, 0};
-  a.radius = b.radius = r;
-  s.particles = {a, b};
-  s.run.rayleighFraction = 0.2;
-  s.run.duration = 1e-3;
+  const dem::Scene s = loadCase("stability/dem_large_overlap.toml");
+  const double r = s.particles.at(0).radius;
+  const double overlap = 2 * r - dem::norm(s.particles.at(1).position - s.particles.at(0).position);
   c.params = {{"overlap_over_radius", overlap / r}};
   try {
     dem::Simulation sim(s);
-    sim.runFor(1e-4);
+    sim.runFor(s.run.duration);
     return {false, "NOT stopped: ran to t = " + fmtNumber(sim.time()) + " s, max overlap " +
                        fmtNumber(sim.maxOverlapFraction())};
   } catch (const dem::InstabilityError& e) {
@@ -368,19 +346,13 @@ Verdict demLargeOverlap(CaseResult& c) {
 Verdict demVanDerWaalsContact(CaseResult& c) {
   // Paper Table 1 particles: d = 96 um, H_a = 6.5e-21 J, h_min = 1 nm. Two spheres exactly touching
   // (h = 0, no overlap, no elastic force): the force must be the clamped Eq. 3 at h_min.
-  const double r = 48e-6, ha = 6.5e-21, hMin = 1e-9;
-  dem::Scene s = emptyScene({{-10 * r, -10 * r, -10 * r}, {10 * r, 10 * r, 10 * r}}, {false, false, false});
-  s.effects.vanDerWaals = dem::VanDerWaalsEffect{ha, hMin, 1e-6};
-  dem::ParticleInit a, b;
-  a.position = {-r, 0, 0};
-  b.position = {r, 0, 0};
-  a.radius = b.radius = r;
-  s.particles = {a, b};
-  s.run.timeStep = 1e-12; // one tiny step: positions do not change measurably
-  s.run.duration = 1e-12;
+  const dem::Scene s = loadCase("stability/dem_vdw_contact.toml"); // one step of 1e-12 s
+  const double r = s.particles.at(0).radius;
+  const dem::VanDerWaalsEffect vdw = s.effects.vanDerWaals.value();
+  const double ha = vdw.hamaker, hMin = vdw.minSeparation;
   dem::Simulation sim(s);
   sim.step();
-  const double expected = reference::van_der_waals::clampedForce(0.0, r, r, ha, hMin, 1e-6);
+  const double expected = reference::van_der_waals::clampedForce(0.0, r, r, ha, hMin, vdw.cutoff);
   const double fx = sim.forces()[0].x; // attraction pulls particle 0 towards +x
   c.params = {{"hamaker_j", ha}, {"h_min_m", hMin}, {"gap_m", 0.0}};
   c.metrics = {{"force_n", fx}, {"reference_force_n", expected}, {"ratio", fx / expected}};
@@ -391,22 +363,10 @@ Verdict demVanDerWaalsContact(CaseResult& c) {
 Verdict demParticlesLeaveTop(CaseResult& c, bool quick) {
   // An open-topped column (floor wall, periodic x and y, no lid): every particle starts with 3 m/s
   // upward, so most leave through the top of the domain box during the run.
-  const double r = 1e-3;
-  const dem::Box box{{0, 0, 0}, {10 * r, 10 * r, 20 * r}};
-  dem::Scene s = emptyScene(box, {true, true, false});
-  s.effects.gravity = dem::GravityEffect{};
-  s.walls.push_back(dem::PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, 0});
-  const dem::Packing loose = dem::loosePacking(box, {true, true, false}, r, 0.0, 3, 0.2);
-  for (std::size_t i = 0; i < loose.size(); ++i) {
-    dem::ParticleInit p;
-    p.position = loose.centre[i];
-    p.radius = loose.radius[i];
-    p.velocity = {0, 0, 3.0};
-    s.particles.push_back(p);
-  }
-  s.run.rayleighFraction = 0.2;
-  const double duration = quick ? 0.02 : 0.1;
-  s.run.duration = duration;
+  const dem::Scene s = loadCase("stability/dem_particles_leave_top.toml",
+                                quick ? SceneOverrideList{} : SceneOverrideList{{"run.duration", "0.1"}});
+  const dem::Box box = s.domain.box;
+  const double duration = s.run.duration;
   c.params = {{"particles", static_cast<double>(s.particles.size())}, {"duration_s", duration}};
   try {
     dem::Simulation sim(s);
@@ -429,38 +389,29 @@ Verdict pnmCoupledParticlesLeaveTop(CaseResult& c, bool quick) {
   // The coupled DEM-PNM version: a bed of 2.5 mm beads on a floor, gas from the bottom at a fixed
   // pressure drop of 3 x the bed's buoyant weight per area, so the bed is blown out through the top
   // of the network's box (z not periodic). The pore network must keep solving (re-tessellating
-  // around the particles that left) or stop with a diagnostic naming what broke.
-  const double d = 2.5e-3, rhoP = 2500.0;
-  const dem::Box bedBox{{0, 0, 0}, {5 * d, 5 * d, 6 * d}};
-  const dem::Box box{{0, 0, 0}, {5 * d, 5 * d, 8 * d}};
-  const dem::Packing bed = dem::randomPacking(bedBox, {true, true, false}, 0.45, d / 2.0, 0.0, 13);
-  dem::Scene s = emptyScene(box, {true, true, false});
-  s.materials[0].density = rhoP;
-  s.effects.gravity = dem::GravityEffect{};
-  s.walls.push_back(dem::PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, 0});
+  // around the particles that left) or stop with a diagnostic naming what broke. The file is read
+  // twice: the pressure drop is set from the packing read the first time.
+  const std::string file = "stability/pnm_coupled_particles_leave_top.toml";
+  SceneOverrideList overrides;
+  if (!quick)
+    overrides.emplace_back("run.duration", "0.15");
+  const SceneFile bed = loadCaseFile(file, overrides);
+  const dem::Box box = bed.scene.domain.box;
+  const double rhoP = bed.scene.materials.at(0).density, rhoF = bed.fluid.value().density;
   double solid = 0.0;
-  for (std::size_t i = 0; i < bed.size(); ++i) {
-    dem::ParticleInit p;
-    p.position = bed.centre[i];
-    p.radius = bed.radius[i];
-    s.particles.push_back(p);
-    solid += 4.0 / 3.0 * M_PI * std::pow(bed.radius[i], 3);
-  }
-  s.run.rayleighFraction = 0.2;
-  s.run.duration = quick ? 0.04 : 0.15;
-  const double weightPerArea = (rhoP - 1.2) * 9.81 * solid / (box.size().x * box.size().y);
-  dempnm::PnmFluidConfig o;
-  o.box = box;
-  o.viscosity = 1.8e-5;
-  o.density = 1.2;
-  o.fluidTimeStep = 1e-4;
-  o.initialPressureDrop = 3.0 * weightPerArea;
+  for (const dem::ParticleInit& p : bed.scene.particles)
+    solid += 4.0 / 3.0 * M_PI * std::pow(p.radius, 3);
+  const double weightPerArea = (rhoP - rhoF) * 9.81 * solid / (box.size().x * box.size().y);
+  overrides.emplace_back("pnm.pressure_drop", tomlLiteral(3.0 * weightPerArea));
+  const SceneFile f = loadCaseFile(file, overrides);
+  const dem::Scene& s = f.scene;
   c.params = {{"particles", static_cast<double>(s.particles.size())},
               {"pressure_drop_over_weight", 3.0},
               {"duration_s", s.run.duration}};
   try {
-    dem::Simulation sim(s);
-    sim.setFluidModel(buildFluidModel("pnm", o));
+    const std::unique_ptr<dem::Simulation> built = buildSimulation(s, {});
+    dem::Simulation& sim = *built;
+    attachFluidModel(f, sim);
     sim.run();
     std::size_t above = 0;
     for (const dem::Vec3& x : sim.positions())
@@ -490,25 +441,22 @@ Verdict demRayleighLimit(CaseResult& c, bool quick, double fraction) {
   // a stop must name step and particle. E = 1e8 Pa (not the paper's 1e7) so that the physical Hertz
   // overlap of the hardest impact (a fall over the whole column, reference/hertz) stays near 2 % of
   // the radius: only the time step, not the softness, can push an overlap past 5 %.
-  const double r = 1e-3, height = 16 * r;
-  const dem::Box box{{0, 0, 0}, {(quick ? 8 : 16) * r, (quick ? 8 : 16) * r, height}};
-  dem::Scene s = emptyScene(box, {true, true, false});
-  s.materials[0].youngModulus = 1e8;
-  const dem::Material m = s.materials[0];
-  s.effects.gravity = dem::GravityEffect{};
-  s.walls.push_back(dem::PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, 0});
-  const dem::Packing loose = dem::loosePacking(box, {true, true, false}, r, 0.1, 5, 0.25);
+  SceneOverrideList overrides{{"run.rayleigh_fraction", tomlLiteral(fraction)}};
+  if (!quick) {
+    overrides.emplace_back("domain.hi", "[0.016, 0.016, 0.016]");
+    overrides.emplace_back("run.duration", "0.2");
+  }
+  const dem::Scene s = loadCase("stability/dem_rayleigh_limit.toml", overrides);
+  const dem::Material m = s.materials.at(0);
+  const double height = s.domain.box.size().z;
+  // The smallest radius the file's source can draw: radius 1 mm, radius_spread 0.1.
+  const double rMin = 0.9 * 1e-3;
   double potential = 0.0;
-  for (std::size_t i = 0; i < loose.size(); ++i) {
-    dem::ParticleInit p;
-    p.position = loose.centre[i];
-    p.radius = loose.radius[i];
-    s.particles.push_back(p);
+  for (const dem::ParticleInit& p : s.particles) {
+    if (p.radius < rMin)
+      throw std::runtime_error("dem_rayleigh_limit.toml: a radius below 0.9 mm; update rMin here");
     potential += m.density * 4.0 / 3.0 * M_PI * std::pow(p.radius, 3) * 9.81 * p.position.z;
   }
-  s.run.rayleighFraction = fraction;
-  s.run.duration = quick ? 0.05 : 0.2;
-  const double rMin = 0.9 * r;
   const double dtR = reference::rayleigh::timeStep(rMin, m.density, m.youngModulus, m.poissonRatio);
   // Hardest impact: two of the smallest spheres meeting at the free-fall speed over the column.
   const double mSmall = m.density * 4.0 / 3.0 * M_PI * rMin * rMin * rMin;
