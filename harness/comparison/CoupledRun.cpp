@@ -8,7 +8,10 @@
 #include "dem/TimeStep.hpp"
 #include "harness/Metrics.hpp"
 #include "harness/Output.hpp"
+#include "harness/suites/CaseFiles.hpp"
 #include "reference/beetstra/beetstra.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -63,29 +66,59 @@ dem::Packing cellPacking(const CellParameters& cell) {
   return p;
 }
 
+namespace {
+
+// cellScene's check that cases/periodic_cell/cell.toml describes the cell of `cell`.
+void expectSame(const char* what, double file, double code) {
+  if (file != code)
+    throw std::runtime_error(
+        fmt::format("cases/periodic_cell/cell.toml: {} is {} but CellParameters says {}; "
+                    "change both (the file is the DEM scene, CellParameters the fluid side)",
+                    what, file, code));
+}
+
+} // namespace
+
 dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing) {
-  dem::Scene s;
-  s.sourcePath = "periodic-cell (generated)";
-  s.domain.box = packing.box;
-  s.domain.periodic = {true, true, true};
-  dem::Material m;
-  m.name = "glass";
-  m.density = cell.particleDensity;
-  m.youngModulus = cell.youngModulus;
-  m.poissonRatio = cell.poissonRatio;
-  m.restitution = cell.restitution;
-  m.slidingFriction = cell.slidingFriction;
-  s.materials.push_back(m);
-  for (std::size_t i = 0; i < packing.size(); ++i) {
-    dem::ParticleInit p;
-    p.position = packing.centre[i];
-    p.radius = packing.radius[i];
-    s.particles.push_back(p);
+  const dem::Scene s = loadCase("periodic_cell/cell.toml");
+  const double l = cell.side();
+  for (int k = 0; k < 3; ++k) {
+    expectSame("domain.lo", s.domain.box.lo[k], 0.0);
+    expectSame("domain.hi", s.domain.box.hi[k], l);
+    expectSame("domain.periodic", s.domain.periodic[k] ? 1.0 : 0.0, 1.0);
   }
-  s.effects.gravity = dem::GravityEffect{{0.0, 0.0, -cell.reducedGravity()}};
-  s.effects.hertzMindlin = dem::HertzMindlinEffect{};
-  s.effects.slidingFriction = dem::SlidingFrictionEffect{};
-  s.run.rayleighFraction = cell.rayleighFraction;
+  if (s.materials.size() != 1 || !s.effects.gravity || !s.effects.hertzMindlin ||
+      !s.effects.slidingFriction || s.effects.rollingFriction || s.effects.vanDerWaals)
+    throw std::runtime_error("cases/periodic_cell/cell.toml: expected one material and effects gravity, "
+                             "hertz_mindlin, sliding_friction (CellParameters)");
+  const dem::Material& m = s.materials[0];
+  expectSame("materials.0.density", m.density, cell.particleDensity);
+  expectSame("materials.0.young_modulus", m.youngModulus, cell.youngModulus);
+  expectSame("materials.0.poisson_ratio", m.poissonRatio, cell.poissonRatio);
+  expectSame("materials.0.restitution", m.restitution, cell.restitution);
+  expectSame("materials.0.sliding_friction", m.slidingFriction, cell.slidingFriction);
+  const dem::Vec3 g = s.effects.gravity->acceleration;
+  expectSame("gravity.acceleration.x", g.x, 0.0);
+  expectSame("gravity.acceleration.y", g.y, 0.0);
+  expectSame("gravity.acceleration.z", g.z, -cell.reducedGravity());
+  expectSame("run.rayleigh_fraction", s.run.rayleighFraction.value_or(0.0), cell.rayleighFraction);
+  // The random source must give exactly the packing of cellPacking (same generator, seed, options).
+  expectSame("the particle count", static_cast<double>(s.particles.size()),
+             static_cast<double>(packing.size()));
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    const dem::ParticleInit& p = s.particles[i];
+    for (int k = 0; k < 3; ++k)
+      expectSame("a particle position (random source: porosity, radius, seed)", p.position[k],
+                 packing.centre[i][k]);
+    expectSame("a particle radius", p.radius, packing.radius[i]);
+    if (p.fixed || p.material != 0 || dem::norm(p.velocity) != 0.0 || dem::norm(p.angularVelocity) != 0.0)
+      throw std::runtime_error(
+          "cases/periodic_cell/cell.toml: particles must start at rest, free, of the one material");
+  }
+  if (s.fluid || s.settling)
+    throw std::runtime_error(
+        "cases/periodic_cell/cell.toml: no [fluid] and no settling stage (the suite adds "
+        "the fluid models)");
   return s;
 }
 

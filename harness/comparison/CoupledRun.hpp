@@ -87,8 +87,10 @@ FlowPoint flowPointFor(const CellParameters& cell, double reynolds);
 
 // The shared initial packing (periodic on all axes, [0, L]^3).
 dem::Packing cellPacking(const CellParameters& cell);
-// The DEM scene of the cell: packing, one material, reduced gravity, hertz_mindlin and
-// sliding_friction, Rayleigh-fraction time step. No fluid (the driver sets the model directly).
+// The DEM scene of the cell, read from cases/periodic_cell/cell.toml: the packing (its random
+// source), one material, reduced gravity, hertz_mindlin and sliding_friction, Rayleigh-fraction
+// time step; no fluid (the driver sets the model directly). Throws std::runtime_error naming the
+// key where the file disagrees with `cell` or its particles are not exactly `packing`.
 dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing);
 
 // A fluid model for the driver; its mean fluid velocity and diagnostics come through
