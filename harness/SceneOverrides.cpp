@@ -74,7 +74,7 @@ AppliedOverride applyOne(toml::value& root, const std::string& path, const std::
 
   toml::value* current = &root;
   std::string table;      // the name of *current when it is a table
-  std::string arrayOwner; // the (table, key) that holds *current when it is an array
+  std::string arrayOwner; // the (table, key) that holds *current when it is not a table
   std::string arrayKey;
   applied.line = lineOf(root);
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -86,7 +86,7 @@ AppliedOverride applyOne(toml::value& root, const std::string& path, const std::
         throw SceneError(sourceName, applied.line, arrayOwner, arrayKey,
                          set + ": " + arrayKey + " is an array; select an entry by its index (" +
                              childName(arrayOwner, arrayKey) + ".0...)");
-      const std::size_t index = std::stoul(part);
+      const std::size_t index = part.size() > 9 ? array.size() : std::stoul(part);
       if (index >= array.size())
         throw SceneError(sourceName, applied.line, arrayOwner, arrayKey,
                          fmt::format("{}: there is no entry {}; {} has {} entr{}", set, index, arrayKey,
@@ -104,8 +104,8 @@ AppliedOverride applyOne(toml::value& root, const std::string& path, const std::
       continue;
     }
     if (!current->is_table())
-      throw SceneError(sourceName, applied.line, arrayOwner.empty() ? table : arrayOwner, parts[i - 1],
-                       set + ": " + parts[i - 1] + " is a value, not a table; it has no key " + part);
+      throw SceneError(sourceName, applied.line, arrayOwner, arrayKey,
+                       set + ": " + arrayKey + " is a value, not a table; it has no key " + part);
     auto& map = current->as_table();
     const bool existed = map.count(part) != 0;
     if (existed)
