@@ -80,7 +80,8 @@ void expectSame(const char* what, double file, double code) {
 } // namespace
 
 dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing) {
-  const dem::Scene s = loadCase("periodic_cell/cell.toml");
+  const SceneFile file = loadCaseFile("periodic_cell/cell.toml");
+  const dem::Scene& s = file.scene;
   const double l = cell.side();
   for (int k = 0; k < 3; ++k) {
     expectSame("domain.lo", s.domain.box.lo[k], 0.0);
@@ -115,7 +116,7 @@ dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing) {
       throw std::runtime_error(
           "cases/periodic_cell/cell.toml: particles must start at rest, free, of the one material");
   }
-  if (s.fluid || s.settling)
+  if (file.fluid || file.settling)
     throw std::runtime_error(
         "cases/periodic_cell/cell.toml: no [fluid] and no settling stage (the suite adds "
         "the fluid models)");
