@@ -52,9 +52,9 @@ int main(int argc, char** argv) {
 
   harness::RunCommandOptions run;
   std::string runFluid;
-  auto* runCmd =
-      app.add_subcommand("run", "run one scene (TOML, see cases/README.md); writes DIR/summary.json, "
-                                "result.h5 + result.xdmf, particles.csv");
+  auto* runCmd = app.add_subcommand("run", "run one scene (TOML, see cases/README.md; `porebench schema` "
+                                           "lists every key); writes DIR/summary.json, "
+                                           "result.h5 + result.xdmf, particles.csv");
   runCmd->add_option("scene", run.scene, "scene file SCENE.toml")->required()->check(CLI::ExistingFile);
   std::string fluidNames;
   for (const auto& name : harness::fluidModelNames())
