@@ -23,6 +23,7 @@ find_package(benchmark REQUIRED)
 find_package(toml11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(porebench_options INTERFACE)
 target_compile_options(porebench_options INTERFACE -Wall -Wextra -Wpedantic)

@@ -14,7 +14,6 @@ add_library(porebench_harness STATIC
   SceneChecks.cpp
   models/FluidModels.cpp
   SceneOverrides.cpp
-  Json.cpp
   Output.cpp
   OutputH5.cpp
   OutputParticles.cpp
@@ -34,7 +33,7 @@ add_library(porebench_harness STATIC
 target_include_directories(porebench_harness PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(porebench_harness PUBLIC ${HDF5_DEFINITIONS})
 target_link_libraries(porebench_harness
-  PUBLIC porebench_dem porebench_pnm porebench_lbm toml11::toml11 fmt::fmt ${HDF5_LIBRARIES}
+  PUBLIC porebench_dem porebench_pnm porebench_lbm toml11::toml11 fmt::fmt nlohmann_json::nlohmann_json ${HDF5_LIBRARIES}
   PRIVATE porebench_options)
 target_compile_definitions(porebench_harness PRIVATE
   POREBENCH_GIT_SHA="${POREBENCH_GIT_SHA}"

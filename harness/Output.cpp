@@ -58,13 +58,12 @@ double peakRssMb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
-
 Json caseToJson(const CaseResult& c) {
   Json j = Json::object();
   j["name"] = c.name;
   j["method"] = c.method;
-  j["params"] = Json::numberMap(c.params);
-  j["metrics"] = Json::numberMap(c.metrics);
+  j["params"] = c.params; // std::map: keys sorted, as before
+  j["metrics"] = c.metrics;
   if (c.reference) {
     Json r = Json::object();
     r["value"] = c.reference->value;
@@ -78,17 +77,19 @@ Json caseToJson(const CaseResult& c) {
   j["wall_s"] = c.wall_s;
   j["cpu_s"] = c.cpu_s;
   j["peak_rss_mb"] = c.peak_rss_mb;
-  j["effects"] = Json::stringArray(c.effects);
-  j["effect_wall_s"] = Json::numberMap(c.effect_wall_s);
+  j["effects"] = c.effects;
+  j["effect_wall_s"] = c.effect_wall_s;
   return j;
 }
 
 namespace {
 
 std::map<std::string, double> numberMapFrom(const Json& j, const std::string& field) {
+  if (!j.at(field).is_object())
+    throw std::runtime_error("expected an object of numbers");
   std::map<std::string, double> out;
-  for (const auto& [k, v] : j.at(field).asObject())
-    out[k] = v.asNumber();
+  for (const auto& [k, v] : j.at(field).items())
+    out[k] = numberOrNaN(v);
   return out;
 }
 
@@ -99,34 +100,34 @@ CaseResult caseFromJson(const Json& j) {
   std::string field;
   try {
     field = "name";
-    c.name = j.at(field).asString();
+    c.name = j.at(field).get<std::string>();
     field = "method";
-    c.method = j.at(field).asString();
+    c.method = j.at(field).get<std::string>();
     field = "params";
     c.params = numberMapFrom(j, field);
     field = "metrics";
     c.metrics = numberMapFrom(j, field);
     field = "reference";
-    if (!j.at(field).isNull())
-      c.reference = ReferenceValue{j.at(field).at("value").asNumber(), j.at(field).at("source").asString()};
+    if (!j.at(field).is_null())
+      c.reference =
+          ReferenceValue{numberOrNaN(j.at(field).at("value")), j.at(field).at("source").get<std::string>()};
     field = "tolerance";
-    if (!j.at(field).isNull())
-      c.tolerance = j.at(field).asNumber();
+    if (!j.at(field).is_null())
+      c.tolerance = j.at(field).get<double>();
     field = "pass";
-    if (!j.at(field).isNull())
-      c.pass = j.at(field).asBool();
+    if (!j.at(field).is_null())
+      c.pass = j.at(field).get<bool>();
     field = "wall_s";
-    c.wall_s = j.at(field).asNumber();
+    c.wall_s = numberOrNaN(j.at(field));
     field = "cpu_s";
-    c.cpu_s = j.at(field).asNumber();
+    c.cpu_s = numberOrNaN(j.at(field));
     field = "peak_rss_mb";
-    c.peak_rss_mb = j.at(field).asNumber();
+    c.peak_rss_mb = numberOrNaN(j.at(field));
     field = "effects";
-    for (const auto& e : j.at(field).asArray())
-      c.effects.push_back(e.asString());
+    c.effects = j.at(field).get<std::vector<std::string>>();
     field = "effect_wall_s";
     c.effect_wall_s = numberMapFrom(j, field);
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
     throw std::runtime_error("summary.json case \"" + c.name + "\", field " + field + ": " + e.what());
   }
   return c;
@@ -146,19 +147,38 @@ Json summaryToJson(const SummaryHeader& header, const std::vector<CaseResult>& c
 }
 
 std::vector<CaseResult> casesFromSummary(const Json& summary, SummaryHeader* header) {
+  if (!summary.is_object())
+    throw std::runtime_error("summary.json: not a JSON object");
   for (const char* field : {"porebench_version", "git_sha", "suite", "threads", "cases"})
     if (!summary.contains(field))
       throw std::runtime_error(std::string("summary.json: missing field ") + field);
   if (header) {
-    header->version = summary.at("porebench_version").asString();
-    header->gitSha = summary.at("git_sha").asString();
-    header->suite = summary.at("suite").asString();
-    header->threads = static_cast<int>(summary.at("threads").asNumber());
+    try {
+      header->version = summary.at("porebench_version").get<std::string>();
+      header->gitSha = summary.at("git_sha").get<std::string>();
+      header->suite = summary.at("suite").get<std::string>();
+      header->threads = summary.at("threads").get<int>();
+    } catch (const Json::exception& e) {
+      throw std::runtime_error(std::string("summary.json header: ") + e.what());
+    }
   }
+  if (!summary.at("cases").is_array())
+    throw std::runtime_error("summary.json: cases is not an array");
   std::vector<CaseResult> cases;
-  for (const auto& c : summary.at("cases").asArray())
+  for (const auto& c : summary.at("cases"))
     cases.push_back(caseFromJson(c));
   return cases;
+}
+
+Json readJsonFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw std::runtime_error("cannot read " + file.string());
+  try {
+    return Json::parse(in);
+  } catch (const Json::parse_error& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
 }
 
 void writeSummary(const fs::path& file, const SummaryHeader& header, const std::vector<CaseResult>& cases) {

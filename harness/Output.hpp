@@ -23,6 +23,9 @@ namespace harness {
 void writeAtomically(const std::filesystem::path& path,
                      const std::function<void(const std::filesystem::path& tmp)>& write);
 void writeTextAtomically(const std::filesystem::path& path, const std::string& text);
+// Parses a JSON file; throws std::runtime_error naming the file (and, from nlohmann, the line and
+// column) when it cannot be read or is not valid JSON.
+Json readJsonFile(const std::filesystem::path& file);
 // The temporary name writeAtomically uses for `path` (tests check it is gone).
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
 
@@ -33,7 +36,7 @@ std::filesystem::path sourceDir();
 
 using dem::processCpuSeconds;
 using dem::Stopwatch; // dem/Stopwatch.hpp: the one timer
-double peakRssMb(); // peak resident set of this process so far, MiB
+double peakRssMb();   // peak resident set of this process so far, MiB
 
 struct SummaryHeader {
   std::string suite; // suite name, or "run" / "permeability"
@@ -43,7 +46,7 @@ struct SummaryHeader {
 };
 
 Json caseToJson(const CaseResult& c);
-CaseResult caseFromJson(const Json& j); // throws std::runtime_error on a schema mismatch
+CaseResult caseFromJson(const Json& j); // throws std::runtime_error naming the case and the field
 Json summaryToJson(const SummaryHeader& header, const std::vector<CaseResult>& cases);
 // Reads a summary back; throws std::runtime_error naming the first missing or mistyped field.
 std::vector<CaseResult> casesFromSummary(const Json& summary, SummaryHeader* header = nullptr);

@@ -27,10 +27,10 @@ Json seriesToJson(const PlotSeries& s) {
   Json j = Json::object();
   j["label"] = s.label;
   j["style"] = s.style;
-  j["x"] = Json::numberArray(s.x);
-  j["y"] = Json::numberArray(s.y);
+  j["x"] = s.x;
+  j["y"] = s.y;
   if (!s.yError.empty())
-    j["y_error"] = Json::numberArray(s.yError);
+    j["y_error"] = s.yError;
   return j;
 }
 

@@ -426,10 +426,7 @@ private:
       return;
     std::vector<CaseResult> cases;
     try {
-      std::ifstream in(summary);
-      std::stringstream s;
-      s << in.rdbuf();
-      cases = casesFromSummary(Json::parse(s.str()));
+      cases = casesFromSummary(readJsonFile(summary));
     } catch (const std::exception& e) {
       md << "Its summary could not be read: `" << e.what() << "`.\n\n";
       return;

@@ -295,16 +295,16 @@ CaseRun runIsolated(const PackingCase& c, const MethodSpec& m, const fs::path& w
   }
   try {
     const Json j = Json::parse(readText(json));
-    run.k_over_d2 = j.at("k_over_d2").asNumber();
-    run.solverPorosity = j.at("porosity").asNumber();
-    run.forceBalanceRelError = j.at("force_balance_rel_error").asNumber();
-    run.solverWallSeconds = j.at("wall_s").asNumber();
+    run.k_over_d2 = numberOrNaN(j.at("k_over_d2"));
+    run.solverPorosity = numberOrNaN(j.at("porosity"));
+    run.forceBalanceRelError = numberOrNaN(j.at("force_balance_rel_error"));
+    run.solverWallSeconds = numberOrNaN(j.at("wall_s"));
     if (j.contains("component_wall_s"))
-      for (const auto& [k, v] : j.at("component_wall_s").asObject())
-        run.components.emplace_back(k, v.asNumber());
+      for (const auto& [k, v] : j.at("component_wall_s").items())
+        run.components.emplace_back(k, numberOrNaN(v));
     if (j.contains("diagnostics"))
-      for (const auto& [k, v] : j.at("diagnostics").asObject())
-        run.diagnostics.emplace_back(k, v.asNumber());
+      for (const auto& [k, v] : j.at("diagnostics").items())
+        run.diagnostics.emplace_back(k, numberOrNaN(v));
     run.ok = std::isfinite(run.k_over_d2) && run.k_over_d2 > 0.0;
     if (!run.ok)
       run.error = fmt::format("non-positive or non-finite k/d^2 = {}", run.k_over_d2);

@@ -209,11 +209,8 @@ TEST(Cli, GoodRunWritesEveryFileCompletely) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   for (const auto& entry : fs::directory_iterator(out))
     EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
-  std::ifstream in(out / "summary.json");
-  std::stringstream text;
-  text << in.rdbuf();
   harness::SummaryHeader header;
-  const auto cases = harness::casesFromSummary(harness::Json::parse(text.str()), &header);
+  const auto cases = harness::casesFromSummary(harness::readJsonFile(out / "summary.json"), &header);
   EXPECT_EQ(header.suite, "run");
   EXPECT_EQ(header.threads, 1);
   ASSERT_EQ(cases.size(), 1u);

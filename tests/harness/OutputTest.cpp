@@ -9,6 +9,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -129,20 +131,50 @@ TEST(AtomicWrite, FailedWriteLeavesNoPartialFileAndKeepsTheOldOne) {
   fs::remove_all(dir);
 }
 
-TEST(Json, ParsesWhatItWritesAndRejectsGarbage) {
+TEST(Json, NumbersRoundTripAndNonFiniteReadsBackAsNaN) {
   harness::Json j = harness::Json::object();
   j["s"] = "tab\t quote\" backslash\\ é";
-  j["a"] = harness::Json::numberArray({1.0, -2.5e-10, 3e300});
-  j["b"] = false;
-  j["n"] = harness::Json();
-  const harness::Json back = harness::Json::parse(j.dump(2));
-  EXPECT_EQ(back.at("s").asString(), j.at("s").asString());
-  EXPECT_EQ(back.at("a").asArray()[1].asNumber(), -2.5e-10);
-  EXPECT_FALSE(back.at("b").asBool());
-  EXPECT_TRUE(back.at("n").isNull());
-  EXPECT_THROW(harness::Json::parse("{\"a\": 1,}"), std::runtime_error);
-  EXPECT_THROW(harness::Json::parse("[1, 2"), std::runtime_error);
-  EXPECT_THROW(harness::Json::parse("{} x"), std::runtime_error);
+  j["a"] = std::vector<double>{0.1 + 0.2, -2.5e-10, 3e300, 4.9e-324};
+  j["nan"] = std::nan("");
+  j["inf"] = -HUGE_VAL;
+  const std::string text = j.dump(2);
+  EXPECT_NE(text.find("\"nan\": null"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"inf\": null"), std::string::npos) << text;
+  const harness::Json back = harness::Json::parse(text);
+  EXPECT_EQ(back.at("s").get<std::string>(), j.at("s").get<std::string>());
+  EXPECT_EQ(back.at("a").get<std::vector<double>>(), j.at("a").get<std::vector<double>>()); // bit for bit
+  EXPECT_TRUE(std::isnan(harness::numberOrNaN(back.at("nan"))));
+  EXPECT_TRUE(std::isnan(harness::numberOrNaN(back.at("inf"))));
+  EXPECT_EQ(harness::numberOrNaN(back.at("a")[1]), -2.5e-10);
+  EXPECT_THROW(harness::numberOrNaN(back.at("s")), harness::Json::type_error);
+}
+
+TEST(Json, MalformedFileErrorNamesTheFile) {
+  const fs::path dir = fs::temp_directory_path() / ("porebench_json_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "truncated.json";
+  std::ofstream(file) << "{\"porebench_version\": \"0.1.0\", \"cases\": [1, 2";
+  try {
+    harness::readJsonFile(file);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("parse error"), std::string::npos) << what;
+  }
+  EXPECT_THROW(harness::readJsonFile(dir / "absent.json"), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+TEST(Summary, MistypedFieldIsNamed) {
+  harness::Json j = harness::summaryToJson({"run", 1}, {fullCase()});
+  j["cases"][0]["wall_s"] = "slow";
+  try {
+    harness::casesFromSummary(j);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("field wall_s"), std::string::npos) << e.what();
+  }
 }
 
 } // namespace
