@@ -82,17 +82,19 @@ fs::path plotScriptDir() {
   return sourceDir() / "harness" / "plots";
 }
 
-std::string runPlotScript(const std::string& script, const fs::path& dataFile, const fs::path& png) {
+std::string runPythonScript(const std::string& script, const std::vector<std::string>& args,
+                            const std::string& module) {
   const std::string python = pythonInterpreter();
   if (access(python.c_str(), X_OK) != 0)
-    return "the plot interpreter " + python +
-           " is missing (install python3 and python3-matplotlib, or set "
-           "POREBENCH_PYTHON)";
+    return "the interpreter " + python + " is missing (install python3 and " + module +
+           ", or set POREBENCH_PYTHON)";
   const fs::path scriptPath = plotScriptDir() / script;
   if (!fs::exists(scriptPath))
-    return "plot script " + scriptPath.string() + " not found";
-  const std::string command = shellQuote(python) + " " + shellQuote(scriptPath.string()) + " " +
-                              shellQuote(dataFile.string()) + " " + shellQuote(png.string()) + " 2>&1";
+    return "script " + scriptPath.string() + " not found";
+  std::string command = shellQuote(python) + " " + shellQuote(scriptPath.string());
+  for (const std::string& a : args)
+    command += " " + shellQuote(a);
+  command += " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe)
     return "cannot start " + python;
@@ -101,11 +103,18 @@ std::string runPlotScript(const std::string& script, const fs::path& dataFile, c
   while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe))
     output += buffer.data();
   const int status = pclose(pipe);
-  if (status == 0 && fs::exists(png))
+  if (status == 0)
     return "";
   if (WIFEXITED(status) && WEXITSTATUS(status) == 3)
-    return "matplotlib is not available to " + python + " (install python3-matplotlib): " + output;
+    return python + " cannot import what " + module + " provides (install " + module + "): " + output;
   return fmt::format("{} {} failed (status {}): {}", python, scriptPath.string(), status, output);
+}
+
+std::string runPlotScript(const std::string& script, const fs::path& dataFile, const fs::path& png) {
+  const std::string error = runPythonScript(script, {dataFile.string(), png.string()}, "python3-matplotlib");
+  if (error.empty() && !fs::exists(png))
+    return script + " exited without writing " + png.string();
+  return error;
 }
 
 Plot makePlot(const PlotSpec& spec, const fs::path& outDir) {

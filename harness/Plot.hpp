@@ -4,11 +4,11 @@
 // by hand) and runs harness/plots/xy.py on it. Suites with special plots write their own data
 // file and call runPlotScript("<name>.py", ...).
 //
-// Scripts are found in <porebench binary dir>/plots (CMake copies them there) or else in the
-// source tree (POREBENCH_SOURCE_DIR/harness/plots). The interpreter is /usr/bin/python3 unless
-// POREBENCH_PYTHON names another. When python or matplotlib is missing, or the script fails, the
-// plot is not drawn: the returned Plot has an empty png and its caption says why (the report
-// shows that text instead of the image) and a warning goes to stderr; nothing crashes.
+// Scripts (these and the report's report_html.py) are found in <porebench binary dir>/plots (CMake
+// copies them there) or else in the source tree (POREBENCH_SOURCE_DIR/harness/plots). The interpreter is
+// /usr/bin/python3 unless POREBENCH_PYTHON names another. When python or matplotlib is missing, or the script
+// fails, the plot is not drawn: the returned Plot has an empty png and its caption says why (the report shows
+// that text instead of the image) and a warning goes to stderr; nothing crashes.
 #pragma once
 
 #include "harness/Json.hpp"
@@ -53,8 +53,12 @@ Json plotSpecToJson(const PlotSpec& spec);
 // throws std::invalid_argument for a malformed spec (bad name, x/y sizes differ).
 Plot makePlot(const PlotSpec& spec, const std::filesystem::path& outDir);
 
-// Runs `/usr/bin/python3 <scripts>/<script> <dataFile> <png>`; returns "" on success, otherwise
-// the reason (interpreter missing, matplotlib missing, the script's error output).
+// Runs `<python> <scripts>/<script> ARGS...`; returns "" on success, otherwise the reason
+// (interpreter missing, the script's exit status 3: `module`, the Debian package it imports, is
+// missing; any other failure: the script's output).
+std::string runPythonScript(const std::string& script, const std::vector<std::string>& args,
+                            const std::string& module);
+// runPythonScript(script, {dataFile, png}, "python3-matplotlib"), and the PNG must exist after it.
 std::string runPlotScript(const std::string& script, const std::filesystem::path& dataFile,
                           const std::filesystem::path& png);
 

@@ -4,10 +4,13 @@
 //   DIR/results.h5    SuiteResult::datasets, each with its `units` attribute
 //   DIR/report.md     header (version, git sha, threads, date, mode), summary table of cases
 //                     (reference, tolerance, pass/fail), each suite's markdown, the plots
-//   DIR/report.html   the same, self-contained: PNGs embedded as base64, inline CSS, no external
-//                     resources (opens offline in any browser)
-// All files are written atomically. The markdown subset rendered to HTML: # headings, | tables |,
-// - lists, ``` code blocks, paragraphs, `code`, **bold**, ![alt](file.png) images (embedded).
+//   DIR/report.html   report.md converted by harness/plots/report_html.py (Python-Markdown, the
+//                     report step's python3 as for the plots): self-contained, PNGs embedded as
+//                     base64 data URIs, inline CSS, no external resources (opens offline in any
+//                     browser). Where python3 or python3-markdown is missing, a page with the
+//                     reason and report.md as preformatted text, and a warning on stderr.
+// All files are written atomically. Suites' markdown: # headings, | tables |, - lists, ```
+// fenced code, paragraphs, `code`, **bold** (a single * is literal), ![alt](file.png) images.
 #pragma once
 
 #include "harness/Suite.hpp"
@@ -33,9 +36,6 @@ SuiteResult mergeSuiteResults(const std::string& name, const std::vector<SuiteRe
 
 // The pieces, exposed for tests and for suites that want them.
 std::string reportMarkdown(const SuiteResult& result, const ReportOptions& options);
-std::string markdownToHtml(const std::string& markdown, const std::filesystem::path& imageDir,
-                           const std::string& title);
-std::string base64Encode(const std::string& bytes);
 std::string formatNumber(double value); // 4 significant digits, for tables
 
 } // namespace harness

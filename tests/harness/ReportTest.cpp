@@ -1,5 +1,8 @@
-// Report writer: all four files land; report.html is self-contained (PNG embedded as base64,
-// inline CSS, no external resource); a missing plot interpreter degrades to a note, not a crash.
+// Report writer: all four files land; report.html, converted from report.md by
+// harness/plots/report_html.py, is self-contained (the PNG embedded as a base64 data URI that decodes
+// to the file's bytes, inline CSS, no external resource), keeps the report's text literal (single
+// asterisks, < and &, raw HTML) and marks PASS/FAIL cells; a missing plot interpreter or a missing
+// Python-Markdown degrades to a note, not a crash.
 #include "harness/Report.hpp"
 
 #include "harness/Plot.hpp"
@@ -20,6 +23,32 @@ std::string slurp(const fs::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Standard base64 (RFC 4648 section 4), only to check what report_html.py embedded.
+std::string base64Decode(const std::string& text) {
+  const std::string table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  unsigned bits = 0;
+  int count = 0;
+  for (char c : text) {
+    if (c == '=')
+      break;
+    bits = (bits << 6) | static_cast<unsigned>(table.find(c));
+    count += 6;
+    if (count >= 8) {
+      count -= 8;
+      out += static_cast<char>((bits >> count) & 0xFF);
+    }
+  }
+  return out;
+}
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+    ++n;
+  return n;
 }
 
 harness::PlotSpec spec() {
@@ -51,7 +80,10 @@ TEST(Report, WritesSelfContainedHtml) {
   c.pass = false;
   r.cases.push_back(c);
   r.datasets.push_back({"/unit/x", {1, 2, 3, 4, 5, 6}, {2, 3}, "m"});
-  r.markdown = "### Section\n\nSome **bold** and `code`.\n\n| a | b |\n|---|---|\n| 1 | 2 |\n";
+  r.markdown =
+      "### Section\n\nSome **bold** and `code`; t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5) <= 1 & <b>raw</b>, "
+      "see [the data](plot-data/test-plot.json).\n\n| a | b |\n|---|---|\n| 1 | 2 |\n\n"
+      "![gone](absent.png)\n";
   const harness::Plot plot = harness::makePlot(spec(), dir);
   ASSERT_FALSE(plot.png.empty()) << "plot not drawn: " << plot.caption;
   r.plots.push_back(plot);
@@ -61,7 +93,15 @@ TEST(Report, WritesSelfContainedHtml) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   const std::string html = slurp(dir / "report.html");
   EXPECT_NE(html.find("<style>"), std::string::npos);
-  EXPECT_NE(html.find("src=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos); // PNG signature
+  const std::string uri = "src=\"data:image/png;base64,";
+  const std::size_t at = html.find(uri);
+  ASSERT_NE(at, std::string::npos) << "no embedded PNG";
+  const std::size_t end = html.find('"', at + uri.size());
+  EXPECT_EQ(base64Decode(html.substr(at + uri.size(), end - at - uri.size())), slurp(dir / "test-plot.png"));
+  EXPECT_NE(html.find("<figcaption>caption of the test plot</figcaption>"), std::string::npos);
+  EXPECT_EQ(occurrences(html, "caption of the test plot"), 2u)
+      << "alt and figcaption; the repeated line dropped";
+  EXPECT_NE(html.find("<em>[image absent.png missing]</em>"), std::string::npos);
   EXPECT_EQ(html.find("test-plot.png\""), std::string::npos) << "image referenced by file, not embedded";
   // No external resource of any kind.
   EXPECT_FALSE(std::regex_search(html, std::regex(R"((src|href)\s*=\s*"(?!data:))")));
@@ -73,6 +113,14 @@ TEST(Report, WritesSelfContainedHtml) {
   EXPECT_NE(html.find("<td class=\"fail\">FAIL</td>"), std::string::npos);
   EXPECT_NE(html.find("case | with pipe"), std::string::npos);
   EXPECT_NE(html.find("<strong>bold</strong>"), std::string::npos);
+  EXPECT_NE(html.find("<code>code</code>"), std::string::npos);
+  EXPECT_NE(html.find("<th>a</th>"), std::string::npos);
+  EXPECT_NE(html.find("<td>2</td>"), std::string::npos);
+  EXPECT_NE(html.find("(m*^2/(R* E*^2 v))^(1/5) &lt;= 1 &amp; &lt;b&gt;raw&lt;/b&gt;"), std::string::npos)
+      << "report text must stay literal";
+  EXPECT_EQ(html.find("<em>^2"), std::string::npos);
+  EXPECT_NE(html.find("the data (<code>plot-data/test-plot.json</code>)"), std::string::npos);
+  EXPECT_NE(html.find("<title>porebench report: unit</title>"), std::string::npos);
   const std::string md = slurp(dir / "report.md");
   EXPECT_NE(md.find("0 pass"), std::string::npos);
   EXPECT_NE(md.find("1 fail"), std::string::npos);
@@ -97,12 +145,24 @@ TEST(Report, MissingPythonGivesAClearNoteNotACrash) {
   fs::remove_all(dir);
 }
 
-TEST(Report, Base64) {
-  EXPECT_EQ(harness::base64Encode(""), "");
-  EXPECT_EQ(harness::base64Encode("f"), "Zg==");
-  EXPECT_EQ(harness::base64Encode("fo"), "Zm8=");
-  EXPECT_EQ(harness::base64Encode("foo"), "Zm9v");
-  EXPECT_EQ(harness::base64Encode("foobar"), "Zm9vYmFy");
+TEST(Report, WithoutPythonMarkdownTheHtmlSaysWhyAndHoldsTheMarkdown) {
+  const fs::path dir = fs::temp_directory_path() / ("porebench_nomarkdown_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  harness::SuiteResult r;
+  r.suite = "unit";
+  r.markdown = "Text with <angle> & ampersand.\n";
+  setenv("POREBENCH_PYTHON", "/nonexistent/python3", 1);
+  harness::writeReport(r, {dir, 1, false, ""});
+  unsetenv("POREBENCH_PYTHON");
+  const std::string html = slurp(dir / "report.html");
+  EXPECT_NE(html.find("report.html was not rendered"), std::string::npos) << html;
+  EXPECT_NE(html.find("/nonexistent/python3 is missing"), std::string::npos) << html;
+  EXPECT_NE(html.find("Text with &lt;angle&gt; &amp; ampersand."), std::string::npos) << html;
+  EXPECT_NE(html.find("# porebench report: suite `unit`"), std::string::npos) << html;
+  EXPECT_NE(slurp(dir / "report.md").find("Text with <angle> & ampersand."), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  fs::remove_all(dir);
 }
 
 } // namespace
