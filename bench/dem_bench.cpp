@@ -11,13 +11,12 @@
 //   OMP_NUM_THREADS=2 build-dem/bench/porebench_bench --benchmark_filter=BM_DemSettling/3500
 #include "dem/PackingGenerator.hpp"
 #include "dem/Simulation.hpp"
+#include "dem/Stopwatch.hpp"
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <numbers>
 
 namespace {
@@ -69,12 +68,11 @@ void BM_DemSettling(benchmark::State& state) {
     state.PauseTiming();
     dem::Simulation sim(scene);
     state.ResumeTiming();
-    const auto start = std::chrono::steady_clock::now();
-    const std::clock_t cpuStart = std::clock();
+    const dem::Stopwatch stopwatch;
     for (int s = 0; s < kSteps; ++s)
       sim.step();
-    cpuSeconds += static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpuSeconds += stopwatch.cpuSeconds();
+    seconds += stopwatch.wallSeconds();
     builds = sim.neighbourListBuilds();
     contacts = sim.contactCount();
     benchmark::DoNotOptimize(sim.kineticEnergy());

@@ -27,25 +27,18 @@
 // scheduler; the cpu figures (copy and lattice alike) stay comparable. Record `uptime` with any
 // figure.
 #include "dem/PackingGenerator.hpp"
+#include "dem/Stopwatch.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/StreamCollide.hpp"
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <immintrin.h>
 
 namespace {
-
-double processCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 struct Rate {
   double wall = 0.0, cpu = 0.0;
@@ -68,8 +61,7 @@ Rate copyBandwidth(std::size_t n, int reps, bool nonTemporal) {
   Rate best;
   const int threads = omp_get_max_threads();
   for (int r = 0; r < reps; ++r) {
-    const double c0 = processCpuSeconds();
-    const auto t0 = std::chrono::steady_clock::now();
+    const dem::Stopwatch stopwatch;
     double* __restrict dst = b.get();
     const double* __restrict src = a.get();
     if (nonTemporal) {
@@ -85,8 +77,8 @@ Rate copyBandwidth(std::size_t n, int reps, bool nonTemporal) {
       for (std::size_t i = 0; i < n; ++i)
         dst[i] = src[i];
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double c = (processCpuSeconds() - c0) / threads;
+    const double s = stopwatch.wallSeconds();
+    const double c = stopwatch.cpuSeconds() / threads;
     best.wall = std::max(best.wall, 16.0 * double(n) / s / 1e9);
     best.cpu = std::max(best.cpu, 16.0 * double(n) / c / 1e9);
     benchmark::DoNotOptimize(dst[n / 2]);
@@ -128,13 +120,13 @@ void runLattice(benchmark::State& state, lbm::KernelVariant variant, int n, int 
   solver->step(); // warm-up: first touch of the thread buffers
   const Rate copy = copyBandwidth(copyElemsInFixture, 3, true);
   double seconds = 0.0;
-  const double c0 = processCpuSeconds();
+  const dem::Stopwatch run; // CPU over the whole loop: one CPU-clock read per step would cost 3.4 us
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const dem::Stopwatch step(dem::Stopwatch::Clocks::Wall);
     solver->step();
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds += step.wallSeconds();
   }
-  const double cpu = (processCpuSeconds() - c0) / threads;
+  const double cpu = run.cpuSeconds() / threads;
   const double updates = double(n) * n * n * double(state.iterations());
   const double mlups = updates / seconds / 1e6, mlupsCpu = updates / cpu / 1e6;
   constexpr double bytesPerUpdate = 2.0 * 19.0 * 8.0;
@@ -201,9 +193,9 @@ void BM_LbmMovingParticles(benchmark::State& state) {
   double seconds = 0.0;
   for (auto _ : state) {
     place();
-    const auto t0 = std::chrono::steady_clock::now();
+    const dem::Stopwatch step(dem::Stopwatch::Clocks::Wall);
     solver->step();
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds += step.wallSeconds();
   }
   const auto after = solver->componentSeconds();
   state.counters["MLUPS"] = double(n) * n * n * double(state.iterations()) / seconds / 1e6;

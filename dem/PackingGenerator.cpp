@@ -7,8 +7,9 @@
 // cell list (skin 0.3) is rebuilt when a sphere has moved more than half the skin.
 #include "dem/PackingGenerator.hpp"
 
+#include "dem/Stopwatch.hpp"
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -330,7 +331,7 @@ Relaxation relaxOverlaps(std::vector<Vec3>& x, const std::vector<double>& r, con
 Packing randomPacking(const Box& box, std::array<bool, 3> periodic, double targetPorosity, double meanRadius,
                       double relativeRadiusSpread, std::uint64_t seed, const RandomPackingOptions& options,
                       RandomPackingReport* report) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch(Stopwatch::Clocks::Wall);
   checkBox(box, "randomPacking");
   if (!(targetPorosity > 0.0 && targetPorosity < 1.0))
     throw std::invalid_argument("randomPacking: target porosity must be in (0, 1), got " +
@@ -403,7 +404,7 @@ Packing randomPacking(const Box& box, std::array<bool, 3> periodic, double targe
   // Without a required gap the tolerance on the real radii decides; with one, only a fully relaxed
   // state (every inflated gap open) guarantees it.
   rep.converged = options.minGapFraction > 0.0 ? relax.converged : reached < options.maxOverlapFraction;
-  rep.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rep.wallSeconds = stopwatch.wallSeconds();
   if (report)
     *report = rep;
   if (!rep.converged) {

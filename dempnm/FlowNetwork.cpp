@@ -2,8 +2,9 @@
 // FlowNetwork.hpp).
 #include "dempnm/FlowNetwork.hpp"
 
+#include "dem/Stopwatch.hpp"
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -13,12 +14,6 @@ namespace dempnm {
 namespace {
 
 using dem::Vec3;
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 int findRoot(std::vector<int>& parent, int i) {
   while (parent[i] != i) {
     parent[i] = parent[parent[i]];
@@ -51,12 +46,12 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
     throw std::invalid_argument("pnm: minThroatLengthFactor must be > 0");
   law_ = &conductanceLaw(options.conductance);
 
-  auto t0 = Clock::now();
+  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   tess_ = tessellate(problem.packing, faceKinds(problem.packing.periodic, problem.axis),
                      options.wallRadiusFactor, options.ghostMarginDiameters);
-  addSeconds("tessellation", secondsSince(t0));
+  addSeconds("tessellation", stopwatch.wallSeconds());
 
-  t0 = Clock::now();
+  stopwatch.restart();
   const Vec3 size = problem.packing.box.size();
   axisLength_ = size[problem.axis];
   crossSection_ = problem.packing.box.volume() / axisLength_;
@@ -65,12 +60,12 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   geom_ = computeGeometry(tess_, problem.packing.box, meanR, options.minThroatLengthFactor);
   solidVolume_ = solidVolume(problem.packing, tess_);
   refreshLaws();
-  addSeconds("geometry", secondsSince(t0));
+  addSeconds("geometry", stopwatch.wallSeconds());
 
-  t0 = Clock::now();
+  stopwatch.restart();
   classifyAndPattern();
   factorizeViscous();
-  addSeconds("factorisation", secondsSince(t0));
+  addSeconds("factorisation", stopwatch.wallSeconds());
 }
 
 void FlowNetwork::addSeconds(const std::string& name, double s) {
@@ -218,7 +213,7 @@ void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
   if (centres.size() != problem_.packing.size())
     throw std::invalid_argument("pnm: updatePositions got " + std::to_string(centres.size()) +
                                 " centres for " + std::to_string(problem_.packing.size()) + " particles");
-  auto t0 = Clock::now();
+  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   for (Site& s : tess_.sites)
     if (s.particle >= 0)
       s.position += centres[s.particle] - problem_.packing.centre[s.particle];
@@ -226,10 +221,10 @@ void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
   geom_ = computeGeometry(tess_, problem_.packing.box, geom_.meanRadius, options_.minThroatLengthFactor);
   solidVolume_ = solidVolume(problem_.packing, tess_);
   refreshLaws();
-  addSeconds("geometry", secondsSince(t0));
-  t0 = Clock::now();
+  addSeconds("geometry", stopwatch.wallSeconds());
+  stopwatch.restart();
   factorizeViscous();
-  addSeconds("factorisation", secondsSince(t0));
+  addSeconds("factorisation", stopwatch.wallSeconds());
 }
 
 void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeRate) {
@@ -237,7 +232,7 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
     throw std::invalid_argument("pnm: the pressure drop must be finite");
   if (!poreVolumeRate.empty() && poreVolumeRate.size() != tess_.pores.size())
     throw std::invalid_argument("pnm: poreVolumeRate needs one value per pore");
-  const auto t0 = Clock::now();
+  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   pressureDrop_ = pressureDrop;
   const std::size_t np = tess_.pores.size(), nt = tess_.throats.size(), nu = freeIndex_.size();
   for (std::size_t i = 0; i < np; ++i)
@@ -416,11 +411,11 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
         pressure_[i] = it != acc.end() ? it->second.first / it->second.second : 0.0;
       }
   }
-  addSeconds("solve", secondsSince(t0));
+  addSeconds("solve", stopwatch.wallSeconds());
 }
 
 void FlowNetwork::computeForces() {
-  const auto t0 = Clock::now();
+  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   particleForce_.assign(problem_.packing.size(), Vec3{});
   wallForce_.fill(Vec3{});
   lostForce_ = Vec3{};
@@ -458,7 +453,7 @@ void FlowNetwork::computeForces() {
   for (const PoreCap& cap : geom_.caps)
     if (tess_.faceKind[cap.face] == FaceKind::Wall)
       wallForce_[cap.face] -= tess_.faceNormal[cap.face] * (pressure_[cap.pore] * cap.area);
-  addSeconds("forces", secondsSince(t0));
+  addSeconds("forces", stopwatch.wallSeconds());
 }
 
 double FlowNetwork::forceBalanceRelativeError() const {

@@ -1,10 +1,10 @@
 // Permeability.cpp: the public fixed-bed entry points (see Permeability.hpp) on top of FlowNetwork.
 #include "dempnm/Permeability.hpp"
 
+#include "dem/Stopwatch.hpp"
 #include "dempnm/Conductance.hpp"
 #include "dempnm/FlowNetwork.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,21 +12,21 @@ namespace dempnm {
 
 dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& problem,
                                             const PnmOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   if (!(options.pressureDrop > 0.0) || !std::isfinite(options.pressureDrop))
     throw std::invalid_argument("pnm: PnmOptions::pressureDrop must be a finite value > 0 Pa");
   FlowNetwork net(problem, options);
   net.solve(options.pressureDrop);
   net.computeForces();
   dem::PermeabilityResult r = net.result();
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_s = stopwatch.wallSeconds();
   return r;
 }
 
 FluxControlResult solveForSuperficialVelocity(const dem::PermeabilityProblem& problem,
                                               double superficialVelocity, const PnmOptions& options,
                                               const FluxControlOptions& control) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   if (!(superficialVelocity > 0.0) || !std::isfinite(superficialVelocity))
     throw std::invalid_argument("pnm flux control: the superficial velocity must be a finite value > 0 m/s");
   if (!(control.relaxation > 0.0 && control.relaxation <= 1.0))
@@ -55,7 +55,7 @@ FluxControlResult solveForSuperficialVelocity(const dem::PermeabilityProblem& pr
     --out.iterations;
   net.computeForces();
   out.result = net.result();
-  out.result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.result.wall_s = stopwatch.wallSeconds();
   out.result.diagnostics.emplace_back("flux_control_iterations", out.iterations);
   out.pressureDrop = net.pressureDrop();
   out.superficialVelocity = net.superficialVelocity();

@@ -2,11 +2,11 @@
 #include "dempnm/PnmFluidModel.hpp"
 
 #include "dem/InstabilityError.hpp"
+#include "dem/Stopwatch.hpp"
 #include "dempnm/BoundaryPoreDrag.hpp"
 #include "dempnm/FlowNetwork.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -15,12 +15,6 @@ namespace dempnm {
 namespace {
 
 using dem::Vec3;
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 // Minimum-image difference a - b along the periodic axes of `box`.
 Vec3 minimumImage(Vec3 d, const dem::Box& box, const std::array<bool, 3>& periodic) {
   const Vec3 l = box.size();
@@ -139,7 +133,7 @@ void PnmFluidModel::rebuild(const dem::ParticleStateView& state) {
 }
 
 void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3> force,
-                           std::span<Vec3> torque) {
+                             std::span<Vec3> torque) {
   const std::size_t n = state.position.size();
   const double lz = options_.box.size().z;
   bool crossed = false;
@@ -173,7 +167,7 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   }
 
   // dV_i/dt = sum_j A_ij n_ij . vbar_ij (outward), vbar the mean of the three facet sites.
-  auto t0 = Clock::now();
+  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   const Tessellation& tess = network_->tessellation();
   const NetworkGeometry& geom = network_->geometry();
   volumeRate_.assign(tess.pores.size(), 0.0);
@@ -190,7 +184,7 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
     volumeRate_[th.pore[0]] += rate;
     volumeRate_[th.pore[1]] -= rate;
   }
-  addSeconds("volume_rate", secondsSince(t0));
+  addSeconds("volume_rate", stopwatch.wallSeconds());
 
   network_->solve(pressureDrop_, volumeRate_);
   network_->computeForces();
@@ -202,7 +196,7 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   const double relative = superficialRelativeVelocity();
   meanFluidVelocity_ = meanV.z + relative / porosity_;
 
-  t0 = Clock::now();
+  stopwatch.restart();
   const auto& pf = network_->particleForces();
   const Vec3 fluidV{meanV.x, meanV.y, meanFluidVelocity_};
   const double gradient = pressureDrop_ / lz;
@@ -227,7 +221,7 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
     torque[i] = Vec3{};
     fz += force[i].z;
   }
-  addSeconds("boundary_drag", secondsSince(t0));
+  addSeconds("boundary_drag", stopwatch.wallSeconds());
   boundaryParticleSum_ += boundaryParticles;
   dropRatioSum_ += pressureDrop_ / std::max(options_.initialPressureDrop, 1e-300);
   lastForceRatio_ = options_.targetForce > 0.0 ? fz / options_.targetForce : 0.0;

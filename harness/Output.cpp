@@ -58,6 +58,12 @@ double peakRssMb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
+void recordCost(CaseResult& c, const Stopwatch& clock) {
+  c.wall_s = clock.wallSeconds();
+  c.cpu_s = clock.cpuSeconds();
+  c.peak_rss_mb = peakRssMb();
+}
+
 Json caseToJson(const CaseResult& c) {
   Json j = Json::object();
   j["name"] = c.name;

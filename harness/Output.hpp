@@ -37,6 +37,8 @@ std::filesystem::path sourceDir();
 using dem::processCpuSeconds;
 using dem::Stopwatch; // dem/Stopwatch.hpp: the one timer
 double peakRssMb();   // peak resident set of this process so far, MiB
+// A case's cost: wall_s and cpu_s from `clock`, peak_rss_mb of this process so far.
+void recordCost(CaseResult& c, const Stopwatch& clock);
 
 struct SummaryHeader {
   std::string suite; // suite name, or "run" / "permeability"

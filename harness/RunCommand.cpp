@@ -148,9 +148,7 @@ int runCommand(const RunCommandOptions& o) {
     }
     for (const auto& [name, seconds] : sim->effectWallSeconds())
       c.effect_wall_s[name] = seconds;
-    c.wall_s = clock.wallSeconds();
-    c.cpu_s = clock.cpuSeconds();
-    c.peak_rss_mb = peakRssMb();
+    recordCost(c, clock);
     writeSummary(outDir / "summary.json", SummaryHeader{"run", threads}, {c});
     std::cerr << fmt::format("{}: {} particles, {} steps of {:.3g} s in {:.3g} s wall; wrote {}\n", c.name,
                              sim->size(), n, dt, c.wall_s, outDir.string());

@@ -9,11 +9,11 @@
 // options.reynolds (Stokes regime; the result is independent of the magnitude there).
 #include "lbm/Permeability.hpp"
 
+#include "dem/Stopwatch.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -48,7 +48,7 @@ void validate(const dem::PermeabilityProblem& p, const LbmOptions& o) {
 
 dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& problem,
                                             const LbmOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   validate(problem, options);
   const dem::Packing& pk = problem.packing;
   const int axis = problem.axis;
@@ -143,9 +143,9 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     spheres[p].radius = pk.radius[p] / dx;
   }
   solver->setParticles(spheres);
-  const auto tMap0 = std::chrono::steady_clock::now();
+  const dem::Stopwatch mapStopwatch(dem::Stopwatch::Clocks::Wall);
   solver->mapParticles();
-  const double mapSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tMap0).count();
+  const double mapSeconds = mapStopwatch.wallSeconds();
 
   // Interior (box) cells and fluid fraction.
   const int lo[3] = {pk.periodic[0] ? 0 : 1, pk.periodic[1] ? 0 : 1, pk.periodic[2] ? 0 : 1};
@@ -288,7 +288,7 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
       {"steps", double(steps)},       {"mach_max", Units::mach(solver->maxSpeed())},
       {"reynolds", us * dLu / nu},    {"superficial_velocity_lu", us},
       {"pressure_gradient_lu", grad}, {"particle_links", double(geo.particleLinks().size())}};
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_s = stopwatch.wallSeconds();
   return r;
 }
 

@@ -1,6 +1,8 @@
 // Solver: see Solver.hpp for the design and the order of one step.
 #include "lbm/Solver.hpp"
 
+#include "dem/Stopwatch.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -96,29 +98,25 @@ public:
     force_.assign(spheres_.size(), dem::Vec3{});
     torque_.assign(spheres_.size(), dem::Vec3{});
     wallForce_ = {};
-    const double t0 = omp_get_wtime();
+    dem::Stopwatch stage(dem::Stopwatch::Clocks::Wall);
     if (remapEachStep_)
       remap();
-    const double t1 = omp_get_wtime();
+    mappingSeconds_ += stage.lapSeconds();
     bounceBack(geometry_.particleLinks(), true);
     bounceBack(geometry_.wallLinks(), false);
-    const double t2 = omp_get_wtime();
+    bounceSeconds_ += stage.lapSeconds();
     if (forced_) {
       const UniformForce<Real_T> g{Real_T(bodyForce_.x), Real_T(bodyForce_.y), Real_T(bodyForce_.z)};
       sweep(config_.kernel, src_, dst_, coll_, g, buffers_);
     } else {
       sweep(config_.kernel, src_, dst_, coll_, NoForce{}, buffers_);
     }
-    const double t3 = omp_get_wtime();
+    sweepSeconds_ += stage.lapSeconds();
     for (const OpenPlane& p : openPlanes_)
       applyOpenPlane(p);
     std::swap(src_, dst_);
     ++steps_;
-    const double t4 = omp_get_wtime();
-    mappingSeconds_ += t1 - t0;
-    bounceSeconds_ += t2 - t1;
-    sweepSeconds_ += t3 - t2;
-    openSeconds_ += t4 - t3;
+    openSeconds_ += stage.lapSeconds();
   }
 
   CellState cell(int x, int y, int z) const override { return stateOf(shape_.index(x, y, z)); }

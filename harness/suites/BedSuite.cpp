@@ -26,6 +26,7 @@
 #include "dem/PackingGenerator.hpp"
 #include "dempnm/Permeability.hpp"
 #include "harness/Metrics.hpp"
+#include "harness/Output.hpp"
 #include "harness/Plot.hpp"
 #include "harness/Suite.hpp"
 #include "harness/suites/Suites.hpp"
@@ -35,13 +36,10 @@
 #include "reference/wen_yu/wen_yu.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <sys/resource.h>
 #include <vector>
 
 namespace harness {
@@ -72,23 +70,6 @@ BedParameters parametersFor(bool quick) {
   }
   return p;
 }
-
-// Wall time, process CPU time and peak resident memory of a block of work.
-class Stopwatch {
-public:
-  Stopwatch() : wall0_(std::chrono::steady_clock::now()), cpu0_(std::clock()) {}
-  void stamp(CaseResult& c) const {
-    c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
-    c.cpu_s = static_cast<double>(std::clock() - cpu0_) / CLOCKS_PER_SEC;
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    c.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
-  }
-
-private:
-  std::chrono::steady_clock::time_point wall0_;
-  std::clock_t cpu0_;
-};
 
 // Volume of a sphere (centre z0, radius r) between the planes z = a and z = b.
 double sphereSlabVolume(double z0, double r, double a, double b) {
@@ -161,7 +142,7 @@ public:
                    {"max_overlap_fraction", packReport.maxOverlapFraction},
                    {"weight_per_area_pa", weightPerArea}};
       c.pass = packReport.converged;
-      packingClock.stamp(c);
+      recordCost(c, packingClock);
       out.cases.push_back(c);
     }
 
@@ -218,7 +199,7 @@ public:
                    {"force_balance_rel_error", r.force_balance_rel_error}};
       c.reference = ReferenceValue{uErgun, ergunSource};
       c.pass = std::nullopt; // informational: shows what dropping the inertial term does at Re_mf ~ 200
-      clock.stamp(c);
+      recordCost(c, clock);
       out.cases.push_back(c);
     }
     {
@@ -238,7 +219,7 @@ public:
       c.reference = ReferenceValue{reference::kozeny_carman::permeabilityOverD2(porosity),
                                    "Carman-Kozeny (reference/kozeny_carman), k/d^2"};
       c.pass = std::nullopt;
-      clock.stamp(c);
+      recordCost(c, clock);
       out.cases.push_back(c);
     }
     {
@@ -267,7 +248,7 @@ public:
         c.reference = ReferenceValue{ref, source};
         c.tolerance = umfTolerance;
         c.pass = metrics::relativeError(umfInertial, ref) <= umfTolerance;
-        clock.stamp(c);
+        recordCost(c, clock);
         out.cases.push_back(c);
       }
     }
@@ -308,7 +289,7 @@ public:
       maxErrViscous = std::max(maxErrViscous, metrics::relativeError(dpLinear, ergunViscousDp(u)));
     }
     CaseResult inertialCurve, viscousCurve; // carry the timings into the cases below
-    sweepClock.stamp(inertialCurve);
+    recordCost(inertialCurve, sweepClock);
     {
       Stopwatch linearityClock;
       // The viscous network is linear: flux control at the largest U must give dP = mu U H / k.
@@ -319,7 +300,7 @@ public:
       const dempnm::FluxControlResult fc = dempnm::solveForSuperficialVelocity(problem, u, opts, control);
       maxLinearity = metrics::relativeError(fc.pressureDrop, p.viscosity * u * height / permeability);
       allConverged = allConverged && fc.converged;
-      linearityClock.stamp(viscousCurve);
+      recordCost(viscousCurve, linearityClock);
     }
     {
       CaseResult c = inertialCurve;

@@ -166,9 +166,7 @@ CaseResult relativeCase(std::string name, double measured, double reference, std
 }
 
 void fillCost(CaseResult& c, const dem::Simulation& sim, const Stopwatch& clock) {
-  c.wall_s = clock.wallSeconds();
-  c.cpu_s = clock.cpuSeconds();
-  c.peak_rss_mb = peakRssMb();
+  recordCost(c, clock);
   c.effects = sim.activeEffects();
   for (const auto& [name, seconds] : sim.effectWallSeconds())
     c.effect_wall_s[name] = seconds;

@@ -4,13 +4,13 @@
 #include "dem/PackingGenerator.hpp"
 #include "dem/PackingIo.hpp"
 #include "harness/Json.hpp"
+#include "harness/Output.hpp"
 #include "reference/kozeny_carman/kozeny_carman.hpp"
 #include "reference/zick_homsy/zick_homsy.hpp"
 
 #include <fmt/format.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstring>
@@ -205,7 +205,7 @@ ChildUsage runSelf(const std::vector<std::string>& arguments, const fs::path& st
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, stderrPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock(Stopwatch::Clocks::Wall); // the child's CPU time comes from wait4
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -221,8 +221,7 @@ ChildUsage runSelf(const std::vector<std::string>& arguments, const fs::path& st
     if (done < 0 && errno != EINTR)
       throw std::runtime_error(fmt::format("wait4 on child {} failed: {}", pid, std::strerror(errno)));
     if (done == 0) {
-      if (!timedOut &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > timeoutSeconds) {
+      if (!timedOut && clock.wallSeconds() > timeoutSeconds) {
         kill(pid, SIGKILL);
         timedOut = true;
       }
@@ -231,7 +230,7 @@ ChildUsage runSelf(const std::vector<std::string>& arguments, const fs::path& st
   }
   ChildUsage u;
   u.timedOut = timedOut;
-  u.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  u.wallSeconds = clock.wallSeconds();
   u.cpuSeconds =
       ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
   u.peakRssMb = static_cast<double>(ru.ru_maxrss) / 1024.0; // Linux: kilobytes

@@ -29,6 +29,7 @@
 #include "dem/Simulation.hpp"
 #include "dempnm/Permeability.hpp"
 #include "harness/Builder.hpp"
+#include "harness/Output.hpp"
 #include "harness/Suite.hpp"
 #include "harness/models/FluidModels.hpp"
 #include "harness/suites/CaseFiles.hpp"
@@ -45,14 +46,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <sys/resource.h>
 #include <vector>
 
 namespace harness {
@@ -92,8 +90,7 @@ CaseResult runCase(const std::string& name, const std::string& method,
   CaseResult c;
   c.name = name;
   c.method = method;
-  const auto wall0 = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();
+  const Stopwatch clock;
   Verdict v;
   try {
     v = body(c);
@@ -101,11 +98,7 @@ CaseResult runCase(const std::string& name, const std::string& method,
     v = {false, std::string("unexpected exception: ") + e.what()};
   }
   c.pass = v.pass;
-  c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  c.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  c.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  recordCost(c, clock);
   details.push_back(v.detail);
   return c;
 }
