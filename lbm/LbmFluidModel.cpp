@@ -1,6 +1,7 @@
 // LbmFluidModel: see LbmFluidModel.hpp.
 #include "lbm/LbmFluidModel.hpp"
 
+#include "lbm/Lattice.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
 
@@ -17,29 +18,12 @@ LbmFluidModel::LbmFluidModel(const LbmFluidConfig& c, std::ostream* log) : confi
     throw std::invalid_argument("lbm: fluid density and viscosity must be > 0");
   if (!(c.maxLatticeSpeed > 0.0) || !(c.healthEvery > 0))
     throw std::invalid_argument("lbm: the health check needs maxLatticeSpeed > 0 and healthEvery > 0");
-  if (!(c.diameter > 0.0) || !(c.options.resolution > 2.0))
-    throw std::invalid_argument("lbm: particle diameter must be > 0 and " + c.resolutionKey +
-                                " (cells per diameter) > 2");
-  const dem::Vec3 L = c.box.size();
-  double dx = c.diameter / c.options.resolution;
-  for (int a = 0; a < 3; ++a)
-    if (c.periodic[a]) {
-      dx = L[a] / std::max(1.0, std::round(L[a] / dx));
-      break;
-    }
-  int cells[3];
+  const Lattice lattice = makeLattice(c.box, c.periodic, c.diameter, c.options.resolution, c.resolutionKey);
+  const double dx = lattice.dx;
+  const std::array<int, 3>& cells = lattice.cells;
   for (int a = 0; a < 3; ++a) {
-    const int n = std::max(1, static_cast<int>(std::lround(L[a] / dx)));
-    if (c.periodic[a] && std::abs(n * dx - L[a]) > 1e-6 * L[a]) {
-      std::ostringstream m;
-      m << "lbm: periodic box side "
-        << "xyz"[a] << " = " << L[a] << " m is not a whole number of cells of " << dx << " m; change "
-        << c.resolutionKey << " or the box";
-      throw std::invalid_argument(m.str());
-    }
-    cells[a] = c.periodic[a] ? n : n + 2;
     cells_[a] = cells[a];
-    offset_[a] = c.periodic[a] ? 0.5 : -0.5;
+    offset_[a] = lattice.offset[a];
   }
   units_ = std::make_unique<Units>(dx, c.options.tau, c.viscosity / c.density, c.density);
   if (log)

@@ -1,15 +1,14 @@
 // Permeability: fixed-bed permeability with the D3Q19 solver (see Permeability.hpp).
 //
-// Lattice layout per axis a (n_a = round(L_a / dx) cells across the box):
-//   periodic:           n_a nodes, node k at lo + (k + 1/2) dx;
-//   wall (not flow):    nodes 0 and n_a + 1 are no-slip wall layers, the half-way wall is on
-//                       the box face, fluid node k at lo + (k - 1/2) dx;
-//   flow, not periodic: nodes 0 and n_a + 1 are pressure planes (inlet rho_in, outlet rho_out).
+// Lattice layout (lbm/Lattice.hpp, n_a cells across the box on axis a): a periodic axis wraps; on a
+// non-periodic axis nodes 0 and n_a + 1 are no-slip wall layers, or, on the flow axis, pressure
+// planes (inlet rho_in, outlet rho_out).
 // Driving is sized from a Carman-Kozeny estimate so that Re = U_s d / nu is about
 // options.reynolds (Stokes regime; the result is independent of the magnitude there).
 #include "lbm/Permeability.hpp"
 
 #include "dem/Stopwatch.hpp"
+#include "lbm/Lattice.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
 
@@ -30,15 +29,10 @@ void validate(const dem::PermeabilityProblem& p, const LbmOptions& o) {
     throw std::invalid_argument("lbm permeability: viscosity and density must be > 0");
   if (p.packing.size() == 0)
     throw std::invalid_argument("lbm permeability: the packing has no spheres");
-  if (!(o.resolution > 2.0))
-    throw std::invalid_argument("lbm permeability: --resolution (cells per diameter) must be > 2");
   if (!(o.tolerance > 0.0) || o.checkInterval < 1 || o.maxSteps < 1)
     throw std::invalid_argument("lbm permeability: tolerance must be > 0, checkInterval and maxSteps >= 1");
   if (!(o.reynolds > 0.0) || o.reynolds > 1.0)
     throw std::invalid_argument("lbm permeability: reynolds must be in (0, 1] (Stokes regime)");
-  const dem::Vec3 s = p.packing.box.size();
-  if (!(s.x > 0 && s.y > 0 && s.z > 0))
-    throw std::invalid_argument("lbm permeability: the box must have positive size on every axis");
   for (double r : p.packing.radius)
     if (!(r > 0.0))
       throw std::invalid_argument("lbm permeability: every sphere radius must be > 0");
@@ -57,28 +51,11 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     dMean += 2.0 * r;
   dMean /= static_cast<double>(pk.size());
 
-  // Cell size: fixed by the first periodic axis so that periodic sides hold whole cells.
-  const dem::Vec3 L = pk.box.size();
-  double dx = dMean / options.resolution;
-  for (int a = 0; a < 3; ++a)
-    if (pk.periodic[a]) {
-      dx = L[a] / std::max(1.0, std::round(L[a] / dx));
-      break;
-    }
-  int n[3], cells[3];
-  double offset[3];
-  for (int a = 0; a < 3; ++a) {
-    n[a] = std::max(1, static_cast<int>(std::lround(L[a] / dx)));
-    if (pk.periodic[a] && std::abs(n[a] * dx - L[a]) > 0.01 * L[a]) {
-      std::ostringstream m;
-      m << "lbm permeability: periodic side "
-        << "xyz"[a] << " = " << L[a] << " m is not a whole number of cells (" << L[a] / dx
-        << " at dx = " << dx << " m); choose --resolution so that every periodic side is a multiple";
-      throw std::invalid_argument(m.str());
-    }
-    cells[a] = pk.periodic[a] ? n[a] : n[a] + 2;
-    offset[a] = pk.periodic[a] ? 0.5 : -0.5;
-  }
+  const Lattice lattice = makeLattice(pk.box, pk.periodic, dMean, options.resolution, "--resolution");
+  const double dx = lattice.dx;
+  const std::array<int, 3>& n = lattice.interior;
+  const std::array<int, 3>& cells = lattice.cells;
+  const std::array<double, 3>& offset = lattice.offset;
 
   // Stability up front (physics.md 5.6: Mach <= 0.1, tau in the collision's stable range), as
   // LbmFluidModel does: the requested Re fixes the superficial speed U_s = Re nu / d (lu), and the

@@ -1,6 +1,7 @@
 // LBM unit tests: lattice constants, the kernel variants agreeing bit for bit, equilibrium as a
 // fixed point, mass conservation to round-off, and the mapping's links.
 #include "lbm/D3Q19.hpp"
+#include "lbm/Lattice.hpp"
 #include "lbm/LbmFluidModel.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/StreamCollide.hpp"
@@ -237,6 +238,43 @@ TEST(LbmFluidModel, DevelopedFlowStartsTheCoupledRunAtTheSteadyForce) {
   lbm::LbmFluidModel fromRest(c, nullptr);
   fromRest.exchange(v, f, t);
   EXPECT_LT(f[0].z / (1.0 * cell), 0.5);
+}
+
+// The one lattice-sizing rule (lbm/Lattice.hpp): dx from the first periodic axis, n + 2 nodes and
+// offset -1/2 on a non-periodic axis, and a periodic side that is not whole cells refused by name.
+TEST(LbmLatticeSizing, FirstPeriodicAxisFixesDxAndWallsAddTwoLayers) {
+  const dem::Box box{{0.0, 0.0, 0.0}, {0.075, 0.15, 0.1}}; // 7.5 d x 15 d x 10 d, d = 0.01 m
+  const Lattice l = makeLattice(box, {true, true, false}, 0.01, 8.1, "[lbm] resolution");
+  EXPECT_EQ(l.interior, (std::array<int, 3>{61, 122, 81}));
+  EXPECT_EQ(l.cells, (std::array<int, 3>{61, 122, 83}));
+  EXPECT_DOUBLE_EQ(l.dx, 0.075 / 61);
+  EXPECT_DOUBLE_EQ(l.cellsPerDiameter, 0.01 / (0.075 / 61));
+  EXPECT_EQ(l.offset, (std::array<double, 3>{0.5, 0.5, -0.5}));
+  EXPECT_DOUBLE_EQ(l.toLattice(0, 0.5 * l.dx, 0.0), 0.0); // periodic node 0 at lo + dx/2
+  EXPECT_DOUBLE_EQ(l.toLattice(2, 0.5 * l.dx, 0.0), 1.0); // first fluid node next to the wall layer
+  const Lattice open = makeLattice(box, {false, false, false}, 0.01, 8.0, "[lbm] resolution");
+  EXPECT_DOUBLE_EQ(open.dx, 0.01 / 8.0); // no periodic axis: the requested resolution as is
+  EXPECT_EQ(open.cells, (std::array<int, 3>{62, 122, 82}));
+}
+
+TEST(LbmLatticeSizing, PeriodicSideOffByLessThanOnePercentIsRefusedNamingTheKey) {
+  // 16 cells across x; y = 16.08 cells: the permeability used to accept this (0.5 % of the side).
+  const dem::Box box{{0.0, 0.0, 0.0}, {0.016, 0.01608, 0.016}};
+  EXPECT_EQ(makeLattice(box, {true, false, true}, 0.004, 4.0, "--resolution").cells,
+            (std::array<int, 3>{16, 18, 16})); // y not periodic: 16 cells and two wall layers
+  try {
+    makeLattice(box, {true, true, true}, 0.004, 4.0, "--resolution");
+    FAIL() << "a periodic side of 16.08 cells accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("periodic side y"), std::string::npos) << m;
+    EXPECT_NE(m.find("--resolution"), std::string::npos) << m;
+  }
+  EXPECT_THROW(makeLattice(box, {true, true, true}, 0.004, 8.0, "--resolution"), std::invalid_argument);
+  EXPECT_THROW(makeLattice(box, {true, true, true}, 0.004, 2.0, "--resolution"), std::invalid_argument);
+  // Round-off of decimal sides is not a mismatch: 7.5 d at 8 cells per diameter is 60 cells.
+  const dem::Box cell{{0.1, 0.2, 0.3}, {0.1 + 7.5 * 0.0123, 0.2 + 7.5 * 0.0123, 0.3 + 7.5 * 0.0123}};
+  EXPECT_EQ(makeLattice(cell, {true, true, true}, 0.0123, 8.0, "k").cells, (std::array<int, 3>{60, 60, 60}));
 }
 
 } // namespace
