@@ -26,7 +26,9 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(porebench_options INTERFACE)
-target_compile_options(porebench_options INTERFACE -Wall -Wextra -Wpedantic)
+# -Wno-missing-field-initializers: the parameter tables (dem/Params.hpp) are designated
+# initialisers that name only the fields a row sets; the others keep their member defaults.
+target_compile_options(porebench_options INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(POREBENCH_NATIVE AND NOT POREBENCH_SANITIZE)
   target_compile_options(porebench_options INTERFACE -march=native)
 endif()
