@@ -53,9 +53,10 @@ void expectDefaultsReadBack(const dem::ParamTable<Owner>& table, const std::stri
   Owner read{};
   ASSERT_NO_THROW(dem::readParams(optional, harness::TomlParamSource(toml), read)) << name;
   for (std::size_t k = 0; k < docs.size(); ++k)
-    if (!docs[k].defaultValue.empty())
+    if (!docs[k].defaultValue.empty()) {
       EXPECT_EQ(optional.rows[k].field.show(optional.rows[k], read), docs[k].defaultValue)
           << name << " " << docs[k].key;
+    }
 }
 
 TEST(SceneSchema, EveryDefaultIsAllowedByItsRowAndReadsBack) {
@@ -77,9 +78,10 @@ TEST(SceneSchema, EveryKeyIsDocumentedWithAUnitOrAType) {
     for (const auto& row : section.rows) {
       EXPECT_FALSE(row.doc.empty()) << section.title << " " << row.key;
       EXPECT_FALSE(row.type.empty()) << section.title << " " << row.key;
-      if (row.type == "number" || row.type == "integer" || row.type == "[x, y, z]")
+      if (row.type == "number" || row.type == "integer" || row.type == "[x, y, z]") {
         EXPECT_FALSE(row.unit.empty())
             << section.title << " " << row.key << ": a number needs its unit ('-' if none)";
+      }
     }
 }
 
