@@ -35,6 +35,63 @@ namespace {
   throw InstabilityError("step " + std::to_string(step) + ": the state is not finite", step, 0);
 }
 
+// The kick-drift loop over [begin, end) as a free function of plain pointers and values: inside
+// the OpenMP lambda, GCC kept the loop's temporaries on the stack (a store and reload per
+// particle, measured with perf: the integration stage took twice the time of the same loop in the
+// engine before the split).
+struct KickDriftArrays {
+  Vec3* x;
+  Vec3* v;
+  Vec3* w;
+  Vec3* f;
+  Vec3* t;
+  const Vec3* xBuild;
+  const double* inverseMass;
+  const double* inverseInertia;
+  const double* mass;
+  const std::uint32_t* ids;
+  const Vec3* externalForce;
+  const Vec3* externalTorque;
+};
+
+struct KickDriftSums {
+  double maxDisplacement2 = 0.0;
+  double finiteCheck = 0.0;
+};
+
+template <bool Gravity_T, bool External_T>
+KickDriftSums kickDriftRange(const KickDriftArrays& a, double dt, Vec3 g, std::size_t begin,
+                             std::size_t end) {
+  const double h = 0.5 * dt;
+  Vec3* __restrict xs = a.x;
+  Vec3* __restrict vs = a.v;
+  Vec3* __restrict ws = a.w;
+  Vec3* __restrict fs = a.f;
+  Vec3* __restrict ts = a.t;
+  double localMax = 0.0, localCheck = 0.0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3 vi = vs[i] + fs[i] * (a.inverseMass[i] * h);
+    const Vec3 wi = ws[i] + ts[i] * (a.inverseInertia[i] * h);
+    const Vec3 xi = xs[i] + vi * dt;
+    vs[i] = vi;
+    ws[i] = wi;
+    xs[i] = xi;
+    const double d2 = norm2(xi - a.xBuild[i]);
+    localMax = std::max(localMax, d2);
+    localCheck += d2 + norm2(wi);
+    Vec3 fi{}, ti{};
+    if constexpr (Gravity_T)
+      fi = g * a.mass[i];
+    if constexpr (External_T) {
+      fi += a.externalForce[a.ids[i]];
+      ti = a.externalTorque[a.ids[i]];
+    }
+    fs[i] = fi;
+    ts[i] = ti;
+  }
+  return {localMax, localCheck};
+}
+
 } // namespace
 
 Integrator::Integrator(double timeStep, int threads, std::optional<Vec3> gravity)
@@ -66,44 +123,16 @@ template <bool Gravity_T, bool External_T>
 double Integrator::kickDriftWith(ParticleStore& store, const Vec3* positionsAtBuild, std::size_t step) {
   maxDisplacement2_.fill(0.0);
   finiteCheck_.fill(0.0);
+  KickDriftArrays a{store.position.data(),    store.velocity.data(),       store.angularVelocity.data(),
+                    store.force.data(),       store.torque.data(),         positionsAtBuild,
+                    store.inverseMass.data(), store.inverseInertia.data(), store.mass.data(),
+                    store.sceneIndex.data(),  store.externalForce.data(),  store.externalTorque.data()};
+  const double dt = dt_;
+  const Vec3 g = gravity_;
   forEachRange(threads_, store.size(), [&](std::size_t th, std::size_t begin, std::size_t end) {
-    const double h = 0.5 * dt_, dt = dt_;
-    const Vec3 g = gravity_;
-    Vec3* xs = store.position.data();
-    Vec3* vs = store.velocity.data();
-    Vec3* ws = store.angularVelocity.data();
-    Vec3* fs = store.force.data();
-    Vec3* ts = store.torque.data();
-    const Vec3* xb = positionsAtBuild;
-    const double* im = store.inverseMass.data();
-    const double* ii = store.inverseInertia.data();
-    const double* ms = store.mass.data();
-    const std::uint32_t* ids = store.sceneIndex.data();
-    const Vec3* ef = store.externalForce.data();
-    const Vec3* et = store.externalTorque.data();
-    double localMax = 0.0, localCheck = 0.0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const Vec3 vi = vs[i] + fs[i] * (im[i] * h);
-      const Vec3 wi = ws[i] + ts[i] * (ii[i] * h);
-      const Vec3 xi = xs[i] + vi * dt;
-      vs[i] = vi;
-      ws[i] = wi;
-      xs[i] = xi;
-      const double d2 = norm2(xi - xb[i]);
-      localMax = std::max(localMax, d2);
-      localCheck += d2 + norm2(wi);
-      Vec3 fi{}, ti{};
-      if constexpr (Gravity_T)
-        fi = g * ms[i];
-      if constexpr (External_T) {
-        fi += ef[ids[i]];
-        ti = et[ids[i]];
-      }
-      fs[i] = fi;
-      ts[i] = ti;
-    }
-    maxDisplacement2_[th] = localMax;
-    finiteCheck_[th] = localCheck;
+    const KickDriftSums sums = kickDriftRange<Gravity_T, External_T>(a, dt, g, begin, end);
+    maxDisplacement2_[th] = sums.maxDisplacement2;
+    finiteCheck_[th] = sums.finiteCheck;
   });
   double maxDisplacement2 = 0.0, total = 0.0;
   for (std::size_t th = 0; th < static_cast<std::size_t>(threads_); ++th) {
