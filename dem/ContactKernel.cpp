@@ -147,10 +147,16 @@ void ContactKernel::adoptList(const NeighbourList& list, const ParticleStore& st
   }
 }
 
+// Not vectorised (GCC): with the laws as shared functions the cost model judged the sliding +
+// rolling pair loop just worth vectorising (1780 vs 1784), and the vectorised loop is slower and
+// fuses other products into FMAs: on the 400-sphere settling bed, 1 thread, contact 1.19 s and
+// results off the pre-split engine in the last bits (chaotic, porosity 0.4313 -> 0.4276);
+// scalar: contact 1.05 s, the same as before the split, and the pre-split results bit for bit
+// (docs/dem.md, 'Layout').
 template <unsigned Laws_T>
-void ContactKernel::pairRange(std::size_t begin, std::size_t end, ParticleStore& store,
-                              const NeighbourList& list, Vec3* fOut, Vec3* tOut, std::size_t& contactsOut,
-                              double& worstOut) {
+__attribute__((optimize("no-tree-vectorize"))) void
+ContactKernel::pairRange(std::size_t begin, std::size_t end, ParticleStore& store, const NeighbourList& list,
+                         Vec3* fOut, Vec3* tOut, std::size_t& contactsOut, double& worstOut) {
   constexpr bool Friction = (Laws_T & kSlidingFriction) != 0;
   constexpr bool Rolling = (Laws_T & kRollingFriction) != 0;
   constexpr bool Vdw = (Laws_T & kVanDerWaals) != 0;

@@ -24,8 +24,11 @@ def same(x, y):
 
 
 def main(before_path, after_path):
-    before = {c["name"]: c for c in json.load(open(before_path))["cases"]}
-    after = json.load(open(after_path))["cases"]
+    before_summary, after_summary = json.load(open(before_path)), json.load(open(after_path))
+    before = {c["name"]: c for c in before_summary["cases"]}
+    after = after_summary["cases"]
+    # A single suite compared against a composite one ("quick"): cases of the other suites are not gone.
+    whole = before_summary.get("suite") == after_summary.get("suite")
     differences = compared = 0
     for case in after:
         old = before.pop(case["name"], None)
@@ -46,7 +49,7 @@ def main(before_path, after_path):
                 if not same(x, y):
                     print(case["name"], group, key, x, "->", y)
                     differences += 1
-    for name in before:
+    for name in before if whole else []:
         print("case gone:", name)
         differences += 1
     print(f"{len(after)} cases, {compared} values compared, {differences} differences")
