@@ -68,6 +68,13 @@ PnmFluidModel::PnmFluidModel(const PnmFluidConfig& options) : options_(options) 
                                 "(fixed pressures at the bottom and top faces)");
   if (options.retessellationFraction < 0.0 || options.largePoreFactor <= 0.0)
     throw std::invalid_argument("PnmFluidModel: retessellationFraction must be >= 0 and largePoreFactor > 0");
+  if (options.superficialVelocity > 0.0 && options.targetForce > 0.0)
+    throw std::invalid_argument(
+        "PnmFluidModel: superficial_velocity (prescribed inlet flux) and target_force "
+        "(force balance) both set a drive; choose one");
+  if (options.superficialVelocity > 0.0 && !(options.fluxTolerance > 0.0 && options.maxFluxIterations >= 2))
+    throw std::invalid_argument(
+        "PnmFluidModel: the flux control needs fluxTolerance > 0 and >= 2 iterations");
   if (options.network.inertial && !(options.density > 0.0))
     throw std::invalid_argument("PnmFluidModel: the inertial throat term needs a fluid density > 0");
   pressureDrop_ = options.initialPressureDrop;
@@ -186,7 +193,10 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   }
   addSeconds("volume_rate", stopwatch.wallSeconds());
 
-  network_->solve(pressureDrop_, volumeRate_);
+  if (options_.superficialVelocity > 0.0)
+    solveAtPrescribedFlux(state.time);
+  else
+    network_->solve(pressureDrop_, volumeRate_);
   network_->computeForces();
 
   // Mean particle velocity and the cell-averaged interstitial fluid velocity (lab frame).
@@ -238,6 +248,51 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   }
 }
 
+// Secant iterations on U_in(dP) - U_target (U_in the inlet flux over the cross-section, affine in dP
+// for the viscous law with the pore volume rates as a fixed source). The last solve is the one at the
+// returned dP, so the pressures and forces that follow belong to it.
+void PnmFluidModel::solveAtPrescribedFlux(double time) {
+  const double target = options_.superficialVelocity;
+  double dp0 = pressureDrop_;
+  network_->solve(dp0, volumeRate_);
+  double u0 = network_->superficialVelocity();
+  ++fluxSolves_;
+  double slope = fluxSlope_;
+  if (!(slope > 0.0)) { // first exchange: probe the slope
+    const double dp1 = dp0 + std::max(0.1 * std::abs(dp0), 1.0);
+    network_->solve(dp1, volumeRate_);
+    ++fluxSolves_;
+    slope = (network_->superficialVelocity() - u0) / (dp1 - dp0);
+  }
+  for (int it = 0; it < options_.maxFluxIterations; ++it) {
+    if (!(slope > 0.0) || !std::isfinite(slope))
+      throw std::runtime_error(
+          "PnmFluidModel: the inlet flux does not grow with the pressure drop (dU/ddP = " +
+          std::to_string(slope) + " m/(s Pa)) at t = " + std::to_string(time) +
+          " s; the network has no open path from inlet to outlet");
+    const double dp1 = dp0 + (target - u0) / slope;
+    network_->solve(dp1, volumeRate_);
+    ++fluxSolves_;
+    const double u1 = network_->superficialVelocity();
+    const double err = std::abs(u1 - target) / target;
+    if (dp1 != dp0 && std::abs(u1 - u0) > 0.0)
+      slope = (u1 - u0) / (dp1 - dp0);
+    dp0 = dp1;
+    u0 = u1;
+    if (err <= options_.fluxTolerance) {
+      pressureDrop_ = dp1;
+      fluxSlope_ = slope;
+      maxFluxError_ = std::max(maxFluxError_, err);
+      return;
+    }
+  }
+  throw std::runtime_error("PnmFluidModel: the prescribed superficial velocity " + std::to_string(target) +
+                           " m/s was not reached in " + std::to_string(options_.maxFluxIterations) +
+                           " secant iterations at t = " + std::to_string(time) + " s (reached " +
+                           std::to_string(u0) + " m/s at dP = " + std::to_string(dp0) +
+                           " Pa); raise pnm.max_flux_iterations or check the inertial term");
+}
+
 double PnmFluidModel::superficialRelativeVelocity() const {
   return network_ ? network_->superficialVelocity() : 0.0;
 }
@@ -266,6 +321,9 @@ std::vector<std::pair<std::string, double>> PnmFluidModel::diagnostics() const {
        largePoreSum_ / std::max<double>(1.0, static_cast<double>(tessellations_))},
       {"mean_pressure_drop_over_initial", dropRatioSum_ / e},
       {"last_force_over_target", lastForceRatio_},
+      {"last_pressure_drop_pa", pressureDrop_},
+      {"flux_solves_per_exchange", static_cast<double>(fluxSolves_) / e},
+      {"max_flux_rel_error", maxFluxError_},
       {"porosity", porosity_},
   };
   if (network_)

@@ -27,7 +27,12 @@
 //  5. Drive: if targetForce > 0, the pressure difference is relaxed after every exchange,
 //     dP <- dP + relaxation (dP F_target / F_z - dP)   (the paper's Fig. 4 relaxation, delta = 0.5,
 //     applied to the force balance instead of the flow rate), so the particle-fluid force balances
-//     the bed's buoyant weight; otherwise dP stays at its initial value.
+//     the bed's buoyant weight; if superficialVelocity > 0 the inlet flux is prescribed instead
+//     (the paper's Fig. 4 flux control applied inside the coupled run, section 3.2: gas from the
+//     bottom at a prescribed superficial velocity): within each exchange dP is found by secant
+//     iterations on Q_in(dP) = U A (Q_in is affine in dP for the viscous law, so the third solve is
+//     exact to round-off; with the inertial term they iterate to fluxTolerance), starting from the
+//     previous exchange's dP and slope; otherwise dP stays at its initial value.
 // Torques are zero (Eqs. 6-7 give forces only).
 // A particle centre outside the box along a non-periodic axis (a bed blown out of the top) or a
 // non-finite one stops the run with dem::InstabilityError (step() = the fluid exchange index,
@@ -61,6 +66,9 @@ struct PnmFluidConfig {
   double initialPressureDrop = 0.0;                // Pa, bottom minus top
   double targetForce = 0.0; // N, total particle-fluid force along z to hold (<= 0: fixed dP)
   double forceRelaxation = 0.5;
+  double superficialVelocity = 0.0; // m/s, prescribed inlet flux / cross-section (<= 0: off)
+  double fluxTolerance = 1e-8;      // |U - U_target| <= tolerance x U_target
+  int maxFluxIterations = 30;
   bool boundaryDrag = true;
   double largePoreFactor = 3.0;
 };
@@ -81,13 +89,14 @@ public:
   std::vector<std::pair<std::string, double>> diagnostics() const override;
 
   // After the last exchange:
-  double pressureDrop() const { return pressureDrop_; }            // Pa
-  double superficialRelativeVelocity() const;                      // Q / A along z, m/s
+  double pressureDrop() const { return pressureDrop_; } // Pa
+  double superficialRelativeVelocity() const;           // Q / A along z, m/s
   double porosity() const { return porosity_; }
 
 private:
   void rebuild(const dem::ParticleStateView& state);
   void addSeconds(const std::string& name, double s);
+  void solveAtPrescribedFlux(double time);
 
   PnmFluidConfig options_;
   std::unique_ptr<FlowNetwork> network_;
@@ -101,6 +110,9 @@ private:
   double meanFluidVelocity_ = 0.0;
   double porosity_ = 0.0;
   double lastForceRatio_ = 0.0;
+  double fluxSlope_ = 0.0; // dU/ddP of the last flux-controlled exchange, m/(s Pa)
+  long fluxSolves_ = 0;
+  double maxFluxError_ = 0.0;
   long exchanges_ = 0, tessellations_ = 0, updates_ = 0;
   double boundaryParticleSum_ = 0.0, largePoreSum_ = 0.0, dropRatioSum_ = 0.0;
   std::vector<std::pair<std::string, double>> seconds_; // of networks already replaced + own

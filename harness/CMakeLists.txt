@@ -24,6 +24,7 @@ add_library(porebench_harness STATIC
   KeyValueTable.cpp
   RunCommand.cpp
   PermeabilityCommand.cpp
+  UmbCommand.cpp
   SuiteCommand.cpp
   SuiteRegistry.cpp
   ${harness_suite_sources}

@@ -1,4 +1,4 @@
-// Commands: the three `porebench` commands (design.md "Command line"), as functions returning
+// Commands: the `porebench` commands (design.md "Command line"), as functions returning
 // the process exit code, so tests and main.cpp share them.
 //   0  success (a suite ran; its cases may still fail, see summary.json and --strict)
 //   1  a run failed while running (instability, I/O, a fluid model error)
@@ -51,6 +51,22 @@ struct SuiteCommandOptions {
   std::string commandLine;
 };
 int suiteCommand(const SuiteCommandOptions& options);
+
+// `porebench umb`: the paper's u_mb correlation (Eq. 11) or, with tetrahedron, the regular-tetrahedron
+// pore unit behind Eqs. 12-14 against the printed fits (harness/UmbCommand.cpp).
+struct UmbCommandOptions {
+  double hamaker = 0.0;          // J
+  double diameter = 0.0;         // m
+  double density = 0.0;          // kg/m^3
+  double porosity = 0.0;         // eps_mb
+  double alpha = 0.28;           // paper section 3.3
+  double beta = 8.5;             // paper section 3.3
+  double viscosity = 1.8e-5;     // Pa s (paper Table 1)
+  double minSeparation = 1.0e-9; // m, h_min (paper Table 1)
+  bool tetrahedron = false;
+  std::filesystem::path json; // empty: print only
+};
+int umbCommand(const UmbCommandOptions& options);
 
 // Threads the run will use (OpenMP max threads after applying `requested`; 0 keeps the default).
 int applyThreads(int requested);

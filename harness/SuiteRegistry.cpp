@@ -17,6 +17,7 @@ const std::map<std::string, SuiteFactory>& suiteRegistry() {
       {"bed", makeBedSuite},
       {"stability", makeStabilitySuite},
       {"periodic-cell", makePeriodicCellSuite},
+      {"expanded-bed", makeExpandedBedSuite},
   };
   return registry;
 }

@@ -9,6 +9,8 @@
 //   build/release/harness/porebench permeability --packing bed.csv --box 0,0,0,0.01,0.01,0.01 --periodic x,y
 //        --axis z --fluid pnm --json k.json
 //   build/release/harness/porebench permeability ... --fluid lbm --set resolution=24 --set boundary=ladd
+//   build/release/harness/porebench umb --hamaker 6.5e-21 --diameter 96e-6 --density 2460 --porosity 0.462
+//   build/release/harness/porebench umb --tetrahedron
 //   build/release/harness/porebench schema                       (every scene key: type, default, range,
 //   unit)
 // Exit codes: 0 ok, 1 the run failed, 2 bad input (nothing written), 4 --strict and a case failed.
@@ -121,6 +123,23 @@ int main(int argc, char** argv) {
   suiteCmd->add_option("--threads", suite.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
   suiteCmd->add_flag("--strict", suite.strict, "exit with code 4 if any case fails");
 
+  harness::UmbCommandOptions umb;
+  auto* umbCmd =
+      app.add_subcommand("umb", "the paper's minimum bubbling velocity u_mb (Eq. 11, section 3.3) "
+                                "for one powder, or --tetrahedron: the pore unit behind Eqs. 12-14 "
+                                "regenerated and compared with the printed fits; prints JSON");
+  umbCmd->add_option("--hamaker", umb.hamaker, "Hamaker constant H_a (J)");
+  umbCmd->add_option("--diameter", umb.diameter, "particle diameter d_p (m)");
+  umbCmd->add_option("--density", umb.density, "particle density rho_p (kg/m^3)");
+  umbCmd->add_option("--porosity", umb.porosity, "porosity at the onset of bubbling eps_mb (0.3-0.7)");
+  umbCmd->add_option("--alpha", umb.alpha, "partial-breakage factor alpha (default 0.28, paper 3.3)");
+  umbCmd->add_option("--beta", umb.beta, "shape factor beta (default 8.5, paper 3.3)");
+  umbCmd->add_option("--viscosity", umb.viscosity, "gas viscosity (Pa s, default 1.8e-5, Table 1)");
+  umbCmd->add_option("--min-separation", umb.minSeparation, "h_min (m, default 1e-9, Table 1)");
+  umbCmd->add_flag("--tetrahedron", umb.tetrahedron,
+                   "regenerate l_tet, D_throat, L_throat against porosity (Eqs. 12-14, Fig. 14)");
+  umbCmd->add_option("--json", umb.json, "also write the result to this JSON file");
+
   auto* schemaCmd = app.add_subcommand(
       "schema", "print every scene key and permeability setting (type, default, allowed, unit, meaning) as "
                 "Markdown; the schema tables of cases/README.md are this output");
@@ -145,6 +164,8 @@ int main(int argc, char** argv) {
   }
   if (permCmd->parsed())
     return harness::permeabilityCommand(perm);
+  if (umbCmd->parsed())
+    return harness::umbCommand(umb);
   if (schemaCmd->parsed()) {
     std::cout << harness::sceneSchemaMarkdown();
     return harness::kExitOk;

@@ -18,3 +18,8 @@ add_executable(pnm_boundary_drag_test pnm_boundary_drag_test.cpp)
 target_include_directories(pnm_boundary_drag_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pnm_boundary_drag_test PRIVATE porebench_pnm GTest::gtest_main porebench_options)
 gtest_discover_tests(pnm_boundary_drag_test PROPERTIES LABELS unit)
+# The prescribed-flux inlet of the coupled pore network (superficial_velocity; issue 17).
+add_executable(pnm_flux_inlet_test pnm_flux_inlet_test.cpp)
+target_include_directories(pnm_flux_inlet_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pnm_flux_inlet_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
+gtest_discover_tests(pnm_flux_inlet_test PROPERTIES LABELS unit)

@@ -11,3 +11,9 @@ add_executable(metrics_test metrics_test.cpp ${PROJECT_SOURCE_DIR}/harness/Metri
 target_include_directories(metrics_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(metrics_test PRIVATE GTest::gtest_main porebench_options)
 gtest_discover_tests(metrics_test PROPERTIES LABELS unit)
+
+# The regular tetrahedron behind the paper's Eqs. 12-14 (issue 17), closed forms.
+add_executable(umb_tetrahedron_test umb_tetrahedron_test.cpp)
+target_include_directories(umb_tetrahedron_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(umb_tetrahedron_test PRIVATE GTest::gtest_main porebench_options)
+gtest_discover_tests(umb_tetrahedron_test PROPERTIES LABELS unit)

@@ -1,0 +1,249 @@
+// ExpandedBedCorrelation: the u_mb correlation part of the expanded-bed suite (see
+// ExpandedBedParts.hpp). References: reference/umb_correlation (paper section 3.3, Eqs. 8, 11-14,
+// Tables 2 and 3) and its regular_tetrahedron.hpp. Calibration and judgement never share data:
+// alpha and beta are refitted on Table 2 (the paper's calibration set; our own simulated Table 2
+// u_mb take its place once the sweep runs them) and the refit is judged on Table 3 only.
+#include "harness/Plot.hpp"
+#include "harness/suites/ExpandedBedParts.hpp"
+#include "reference/umb_correlation/regular_tetrahedron.hpp"
+#include "reference/umb_correlation/umb_correlation.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace harness::expanded_bed {
+
+namespace uc = reference::umb_correlation;
+
+namespace {
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+// D^2 / (32 mu L) of Eq. 11 (m^2 / (Pa s) per Pa of driving pressure).
+double throatFactor(double d, double eps, const uc::Parameters& p) {
+  const double dt = uc::throatDiameterOverD(eps) * d, lt = uc::throatLengthOverD(eps) * d;
+  return dt * dt / (32.0 * p.viscosity * lt);
+}
+
+} // namespace
+
+AlphaBeta fitAlphaBeta(const std::vector<CalibrationPoint>& points) {
+  if (points.size() < 2)
+    throw std::invalid_argument("fitAlphaBeta: needs at least two calibration points");
+  // Rows (X_i / u_i, Y_i / u_i), right-hand side 1: minimises the sum of squared relative errors.
+  double s11 = 0, s12 = 0, s22 = 0, b1 = 0, b2 = 0;
+  const uc::Parameters p;
+  for (const auto& q : points) {
+    const double k = throatFactor(q.diameter, q.porosity, p);
+    const double x = uc::tensileStrength(q.hamaker, q.diameter, q.porosity, p) * k / q.umb;
+    const double y = uc::weightPressure(q.density, q.diameter, p) * k / q.umb;
+    s11 += x * x;
+    s12 += x * y;
+    s22 += y * y;
+    b1 += x;
+    b2 += y;
+  }
+  const double det = s11 * s22 - s12 * s12;
+  if (!(std::abs(det) > 0.0))
+    throw std::invalid_argument("fitAlphaBeta: the calibration points do not separate alpha from beta");
+  const double a1 = (b1 * s22 - b2 * s12) / det, a2 = (s11 * b2 - s12 * b1) / det;
+  return {a1 / a2, 1.0 / a2};
+}
+
+void addCorrelationPart(const SuiteContext& context, SuiteResult& out) {
+  const std::string src = "paper section 3.3 (reference/umb_correlation)";
+  std::ostringstream md;
+
+  // Table 2: the calibration set, as printed.
+  std::vector<double> predicted2, printed2, predicted3, sim3, recomputed3, printedPred3;
+  double worst2 = 0.0;
+  md << "## u_mb correlation (paper Eq. 11)\n\n### Table 2 (the paper's calibration set)\n\n"
+        "| case | H_a (J) | d_p (um) | rho_p | eps_mb | u_mb paper (cm/s) | Eq. 11 (cm/s) | deviation |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  std::vector<CalibrationPoint> calibration;
+  for (const auto& r : uc::kTable2) {
+    const double u = uc::minimumBubblingVelocity(r.hamaker, r.diameter, r.density, r.epsMb);
+    predicted2.push_back(100 * u);
+    printed2.push_back(100 * r.umb);
+    worst2 = std::max(worst2, std::abs(u / r.umb - 1.0));
+    calibration.push_back({r.hamaker, r.diameter, r.density, r.epsMb, r.umb});
+    md << "| " << r.caseNo << " | " << num(r.hamaker, 3) << " | " << num(r.diameter * 1e6, 3) << " | "
+       << r.density << " | " << r.epsMb << " | " << num(100 * r.umb, 3) << " | " << num(100 * u, 3) << " | "
+       << num(100 * (u / r.umb - 1.0), 3) << " % |\n";
+  }
+  {
+    CaseResult c;
+    c.name = "umb correlation: Table 2 reproduced (calibration)";
+    c.method = "reference";
+    c.metrics["max_rel_deviation"] = worst2;
+    c.reference = ReferenceValue{0.0, src + ", Table 2, Fig. 15 (+-10 % band)"};
+    c.tolerance = 0.10; // the paper's Fig. 15 band
+    c.pass = worst2 <= 0.10;
+    out.cases.push_back(c);
+  }
+
+  // Table 3: the blind set, printed prediction vs Eq. 11 recomputed, and the paper's simulated u_mb.
+  double worstRecomputedVsSim = 0.0, worstPrintedVsSim = 0.0, worstRecomputedVsPrinted = 0.0;
+  md << "\n### Table 3 (the paper's blind set)\n\n"
+        "| case | eps_mb | u_mb,pred printed | Eq. 11 recomputed | u_mb,sim (paper) | recomputed / printed "
+        "|\n"
+        "|---|---|---|---|---|---|\n";
+  for (const auto& r : uc::kTable3) {
+    const double u = uc::minimumBubblingVelocity(r.hamaker, r.diameter, r.density, r.epsMb);
+    recomputed3.push_back(100 * u);
+    printedPred3.push_back(100 * r.umbPredicted);
+    sim3.push_back(100 * r.umbSimulated);
+    worstRecomputedVsSim = std::max(worstRecomputedVsSim, std::abs(u / r.umbSimulated - 1.0));
+    worstPrintedVsSim = std::max(worstPrintedVsSim, std::abs(r.umbPredicted / r.umbSimulated - 1.0));
+    worstRecomputedVsPrinted = std::max(worstRecomputedVsPrinted, std::abs(u / r.umbPredicted - 1.0));
+    md << "| " << r.caseNo << " | " << r.epsMb << " | " << num(100 * r.umbPredicted, 3) << " | "
+       << num(100 * u, 3) << " | " << num(100 * r.umbSimulated, 3) << " | " << num(u / r.umbPredicted, 3)
+       << " |\n";
+  }
+  const std::pair<const char*, double> table3Cases[] = {
+      {"umb correlation: Table 3 printed prediction vs paper simulation", worstPrintedVsSim},
+      {"umb correlation: Table 3 Eq. 11 recomputed vs paper simulation", worstRecomputedVsSim},
+      {"umb correlation: Table 3 Eq. 11 recomputed vs printed prediction", worstRecomputedVsPrinted}};
+  for (const auto& [name, worst] : table3Cases) {
+    CaseResult c;
+    c.name = name;
+    c.method = "reference";
+    c.metrics["max_rel_deviation"] = worst;
+    c.reference = ReferenceValue{0.0, src + ", Table 3, Fig. 16 (+-10 % claimed)"};
+    c.tolerance = 0.10;
+    c.pass = worst <= 0.10;
+    out.cases.push_back(c);
+  }
+
+  // alpha, beta refitted on the calibration set, judged on Table 3 (simulated column) only.
+  const AlphaBeta fit = fitAlphaBeta(calibration);
+  uc::Parameters refit;
+  refit.alpha = fit.alpha;
+  refit.beta = fit.beta;
+  double worstRefit = 0.0;
+  std::vector<double> refit3;
+  for (const auto& r : uc::kTable3) {
+    const double u = uc::minimumBubblingVelocity(r.hamaker, r.diameter, r.density, r.epsMb, refit);
+    refit3.push_back(100 * u);
+    worstRefit = std::max(worstRefit, std::abs(u / r.umbSimulated - 1.0));
+  }
+  {
+    CaseResult c;
+    c.name = "umb correlation: alpha, beta refitted on Table 2, judged on Table 3";
+    c.method = "reference";
+    c.params = {{"alpha", fit.alpha}, {"beta", fit.beta}};
+    c.metrics["max_rel_deviation_table3"] = worstRefit;
+    c.reference = ReferenceValue{0.0, src + ", Table 3 u_mb,sim (held out)"};
+    c.tolerance = 0.10;
+    c.pass = worstRefit <= 0.10;
+    out.cases.push_back(c);
+  }
+  md << "\nalpha and beta refitted on Table 2 (least squares on the relative error, linear in alpha/beta and "
+        "1/beta): alpha = "
+     << num(fit.alpha) << ", beta = " << num(fit.beta)
+     << " (paper: 0.28, 8.5); judged on Table 3's u_mb,sim only: "
+     << "largest deviation " << num(100 * worstRefit, 3)
+     << " % (Eq. 11 with the paper's alpha, beta: " << num(100 * worstRecomputedVsSim, 3)
+     << " %). Our own simulated u_mb (a velocity sweep of the Table 2 and 3 powders) is not yet run, so the "
+        "calibration set is the paper's Table 2 (docs/expanded_bed.md).\n\n";
+
+  // Parity plot (Figs. 15-16) with the +-10 % band.
+  {
+    PlotSpec spec;
+    spec.name = "expanded-bed-umb-parity";
+    spec.title = "u_mb: simulated against Eq. 11 (paper Figs. 15-16)";
+    spec.xLabel = "u_mb by Eq. 11 (cm/s)";
+    spec.yLabel = "u_mb simulated (cm/s)";
+    const std::vector<double> band{0.3, 3.0};
+    spec.series = {PlotSeries{"Table 2 (paper DEM-PNM, calibration)", predicted2, printed2, {}, "scatter"},
+                   PlotSeries{"Table 3 (paper sim vs Eq. 11 recomputed)", recomputed3, sim3, {}, "scatter"},
+                   PlotSeries{"Table 3 (paper sim vs printed u_mb,pred)", printedPred3, sim3, {}, "scatter"},
+                   PlotSeries{"y = x", band, band, {}, "line"},
+                   PlotSeries{"+10 %", band, {0.33, 3.3}, {}, "dashed"},
+                   PlotSeries{"-10 %", band, {0.27, 2.7}, {}, "dashed"}};
+    spec.caption =
+        "Parity of u_mb: the paper's simulated values against Eq. 11 (alpha 0.28, beta 8.5); Table 3 "
+        "both against the printed prediction column and against Eq. 11 recomputed from the printed "
+        "inputs. Dashed: +-10 %.";
+    out.plots.push_back(makePlot(spec, context.outDir));
+  }
+
+  // The regular tetrahedron behind Eqs. 12-14.
+  const auto curve = uc::regularTetrahedronCurve(0.3, 0.7, 1e-3);
+  std::vector<double> eps, side, diam, len, pSide, pDiam, pLen;
+  for (const auto& u : curve) {
+    eps.push_back(u.porosity);
+    side.push_back(u.sideOverD);
+    diam.push_back(u.throatDiameterOverD);
+    len.push_back(u.throatLengthOverD);
+    pSide.push_back(uc::tetrahedronSideOverD(u.porosity));
+    pDiam.push_back(uc::throatDiameterOverD(u.porosity));
+    pLen.push_back(uc::throatLengthOverD(u.porosity));
+  }
+  struct Quantity {
+    const char* name;
+    const std::vector<double>& data;
+    const std::vector<double>& printed;
+    double paperR2;
+  };
+  const Quantity qs[] = {{"Eq. 12 l_tet/d", side, pSide, 0.998},
+                         {"Eq. 13 D_throat/d", diam, pDiam, 0.998},
+                         {"Eq. 14 L_throat/d", len, pLen, 0.989}};
+  md << "### The regular tetrahedron behind Eqs. 12-14\n\nRegenerated in closed form over 0.3 < eps < 0.7 ("
+     << curve.size()
+     << " units, l/d in steps of 0.001): R^2 of the printed fit against the regenerated curve, the largest "
+        "relative deviation, and our refit y = a eps^b + c.\n\n| quantity | R^2 printed fit | paper's R^2 | "
+        "max "
+        "deviation | refit a, b, c (R^2) |\n|---|---|---|---|---|\n";
+  for (const auto& q : qs) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < q.data.size(); ++i)
+      worst = std::max(worst, std::abs(q.printed[i] / q.data[i] - 1.0));
+    const double r2 = uc::rSquared(q.data, q.printed);
+    const uc::PowerFit f = uc::fitPowerLawWithOffset(eps, q.data);
+    CaseResult c;
+    c.name = std::string("tetrahedron: ") + q.name + " printed fit vs regenerated";
+    c.method = "reference";
+    c.metrics = {{"r_squared", r2}, {"max_rel_deviation", worst}, {"refit_r_squared", f.rSquared}};
+    c.reference = ReferenceValue{q.paperR2, "paper Fig. 14 caption (R^2 of its fit)"};
+    // Pass: the printed fit explains the regenerated curve within 0.015 of the paper's own R^2 and
+    // within 3 % everywhere (the fits' stated purpose: <D>, <L> in Eq. 11, where 3 % is well inside
+    // the 10 % band of Fig. 15).
+    c.tolerance = 0.015;
+    c.pass = r2 >= q.paperR2 - 0.015 && worst <= 0.03;
+    out.cases.push_back(c);
+    md << "| " << q.name << " | " << num(r2, 5) << " | " << q.paperR2 << " | " << num(100 * worst, 3)
+       << " % | " << num(f.a, 4) << ", " << num(f.b, 4) << ", " << num(f.c, 4) << " (" << num(f.rSquared, 6)
+       << ") |\n";
+  }
+  md << "\nL_throat = l / sqrt(6) exactly, so a consistent fit has the same exponent for Eqs. 12 and 14; the "
+        "printed 2.70 and 2.78 differ, and our refits give one exponent for both. The printed fits are "
+        "within "
+        "the deviations above of the exact curves; docs/expanded_bed.md discusses the difference.\n\n";
+  {
+    PlotSpec spec;
+    spec.name = "expanded-bed-tetrahedron";
+    spec.title = "Regular tetrahedron pore unit against porosity (paper Fig. 14)";
+    spec.xLabel = "porosity eps";
+    spec.yLabel = "length / d_p";
+    spec.series = {PlotSeries{"l_tet regenerated", eps, side, {}, "line"},
+                   PlotSeries{"l_tet Eq. 12", eps, pSide, {}, "dashed"},
+                   PlotSeries{"D_throat regenerated", eps, diam, {}, "line"},
+                   PlotSeries{"D_throat Eq. 13", eps, pDiam, {}, "dashed"},
+                   PlotSeries{"L_throat regenerated", eps, len, {}, "line"},
+                   PlotSeries{"L_throat Eq. 14", eps, pLen, {}, "dashed"}};
+    spec.caption =
+        "Side, throat diameter (area-equivalent) and throat length (twice the inradius) of the regular "
+        "tetrahedron of four spheres, against the paper's fits.";
+    out.plots.push_back(makePlot(spec, context.outDir));
+  }
+  out.markdown += md.str();
+}
+
+} // namespace harness::expanded_bed

@@ -1,0 +1,503 @@
+// ExpandedBedSuite: `porebench suite expanded-bed [--quick]` — the paper's application (section 3.2):
+// the stable expanded bed of fine cohesive glass beads of Table 1, and its u_mb correlation
+// (section 3.3, ExpandedBedCorrelation.cpp).
+//
+// The run: cases/expanded_bed/table1.toml (full: 3 500 beads, 1 s of gas) or table1_quick.toml
+// (quick: 1 167 beads in a third of the width, 0.2 s), deposited by the scene's settling stage, then
+// coupled to the pore network at the prescribed superficial velocity of 1.5 cm/s. Every `sample` of
+// simulated time the suite records the bed porosity and height, dP/(W/A) (W = N m_p g, A the
+// cross-section; the paper's Fig. 9) and the contact statistics (Fig. 13); every `snapshot` the pore
+// network of the state is rebuilt for the pore pressures against height (Fig. 10) and the six
+// shortest bottom-to-top pore paths by Dijkstra (Fig. 12). Measurement definitions:
+// ExpandedBedAnalysis.hpp.
+//
+// The paper's statements in words become pass/fail cases with the quantity that decides them; a
+// statement about a time beyond the run (quick mode) is reported as not evaluated (info). The data
+// behind every figure is written as CSV under <out>/expanded-bed/ (series, pore pressures, paths,
+// contacts as segments with their force), for the ParaView views of issue 15 to read.
+#include "dem/Simulation.hpp"
+#include "dempnm/FlowNetwork.hpp"
+#include "dempnm/PnmFluidModel.hpp"
+#include "harness/Builder.hpp"
+#include "harness/Output.hpp"
+#include "harness/Plot.hpp"
+#include "harness/Progress.hpp"
+#include "harness/suites/CaseFiles.hpp"
+#include "harness/suites/ExpandedBedAnalysis.hpp"
+#include "harness/suites/ExpandedBedParts.hpp"
+#include "harness/suites/Suites.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+namespace harness {
+
+namespace {
+
+namespace eb = expanded_bed;
+namespace fs = std::filesystem;
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+struct Sample {
+  double t = 0.0; // s since the gas was switched on
+  double porosity = 0.0, height = 0.0, dpStar = 0.0, coordination = 0.0, meanForce = 0.0, strongShare = 0.0;
+  double bottomForce = 0.0; // mean contact force in the lowest third of the bed, N
+  double kinetic = 0.0;     // J
+};
+
+struct Snapshot {
+  double t = 0.0;
+  eb::PressureProfile profile;
+  std::vector<eb::PorePath> paths;
+  double tortuosity = 0.0; // mean of the paths
+};
+
+// The value of `series` nearest to time t (the samples are evenly spaced).
+template <class T> const T* nearest(const std::vector<T>& series, double t) {
+  const T* best = nullptr;
+  for (const T& s : series)
+    if (!best || std::abs(s.t - t) < std::abs(best->t - t))
+      best = &s;
+  return best && std::abs(best->t - t) < 0.02 ? best : nullptr;
+}
+
+class ExpandedBedSuite final : public Suite {
+public:
+  std::string name() const override { return "expanded-bed"; }
+  std::string description() const override {
+    return "the paper's stable expanded bed of cohesive glass beads (Table 1, Figs. 9-13) and its u_mb "
+           "correlation (Eqs. 11-14, Tables 2-3)";
+  }
+
+  SuiteResult run(const SuiteContext& context) override {
+    SuiteResult out;
+    out.suite = name();
+    runBed(context, out);
+    eb::addCorrelationPart(context, out);
+    return out;
+  }
+
+private:
+  void runBed(const SuiteContext& context, SuiteResult& out);
+};
+
+double meanForceBelow(const dem::Packing& p, const eb::ContactStatistics& c, double z) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& k : c.contacts)
+    if (0.5 * (p.centre[k.i].z + p.centre[k.j].z) < z) {
+      sum += k.force;
+      ++n;
+    }
+  return n ? sum / n : 0.0;
+}
+
+void writeCsv(const fs::path& file, const std::string& header, const std::vector<std::vector<double>>& rows) {
+  std::ostringstream o;
+  o.precision(9);
+  o << header << "\n";
+  for (const auto& r : rows) {
+    for (std::size_t k = 0; k < r.size(); ++k)
+      o << (k ? "," : "") << r[k];
+    o << "\n";
+  }
+  writeTextAtomically(file, o.str());
+}
+
+void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
+  const std::string file = context.quick ? "expanded_bed/table1_quick.toml" : "expanded_bed/table1.toml";
+  const SceneFile scene = loadCaseFile(file);
+  const auto wallStart = std::chrono::steady_clock::now();
+  std::unique_ptr<dem::Simulation> sim = buildSimulation(scene.scene, {context.threads});
+  if (scene.settling) {
+    const double dt = sim->timeStep();
+    const auto n = static_cast<std::size_t>(std::llround(scene.settling->duration / dt));
+    Progress progress("expanded-bed settling", n);
+    for (std::size_t k = 1; k <= n; ++k) {
+      sim->step();
+      if ((k & 255) == 0)
+        progress.update(k, sim->time());
+    }
+    progress.finish();
+  }
+  attachFluidModel(scene, *sim);
+  const auto* model = dynamic_cast<const dempnm::PnmFluidModel*>(sim->fluidModel());
+  if (!model)
+    throw std::runtime_error(file + ": the expanded-bed suite needs [fluid] model = \"pnm\"");
+  const auto& cfg = std::any_cast<const dempnm::PnmFluidConfig&>(scene.fluid->config);
+  const double target = cfg.superficialVelocity;
+  const dem::Material& mat = scene.scene.materials.front();
+  const dem::Box box = scene.scene.domain.box;
+  const double area = box.size().x * box.size().y;
+  double weight = 0.0;
+  for (double m : sim->masses())
+    weight += m * 9.81;
+  const double t0 = sim->time(), duration = scene.scene.run.duration;
+  const double sampleEvery = context.quick ? 0.01 : 0.02, snapshotEvery = 0.1;
+  const fs::path dataDir = context.outDir / "expanded-bed";
+  fs::create_directories(dataDir);
+
+  std::vector<Sample> samples;
+  std::vector<Snapshot> snapshots;
+  double nextSnapshot = 0.0;
+  auto record = [&](const dem::Simulation& s) {
+    const double t = s.time() - t0;
+    const dem::Packing p = s.packing();
+    const eb::BedState bed = eb::bedState(p, box.lo.z);
+    const eb::ContactStatistics contacts = eb::contactStatistics(p, mat.youngModulus, mat.poissonRatio);
+    Sample smp{t,
+               bed.porosity,
+               bed.height,
+               t > 0.0 ? model->pressureDrop() / (weight / area) : NAN,
+               contacts.coordination,
+               contacts.meanForce,
+               contacts.strongShare,
+               meanForceBelow(p, contacts, box.lo.z + bed.height / 3.0),
+               s.kineticEnergy()};
+    samples.push_back(smp);
+    if (t + 1e-9 < nextSnapshot)
+      return;
+    nextSnapshot += snapshotEvery;
+    dem::PermeabilityProblem problem;
+    problem.packing = p;
+    problem.axis = 2;
+    problem.viscosity = scene.fluid->viscosity;
+    problem.density = scene.fluid->density;
+    dempnm::FlowNetwork network(problem, cfg.network);
+    Snapshot snap;
+    snap.t = t;
+    snap.profile = eb::pressureProfile(network, target, bed.height);
+    const double d = 2.0 * p.radius.front();
+    snap.paths =
+        eb::shortestPathsByWidth(eb::poreGraph(network), box.lo.x, box.hi.x, 6, box.lo.z + bed.height - d);
+    for (const auto& path : snap.paths)
+      snap.tortuosity += path.tortuosity / static_cast<double>(snap.paths.size());
+    const std::string tag = "t" + num(t, 3);
+    std::vector<std::vector<double>> rows;
+    for (std::size_t k = 0; k < snap.profile.height.size(); ++k)
+      rows.push_back({snap.profile.height[k], snap.profile.pressure[k]});
+    writeCsv(dataDir / ("pore-pressure-" + tag + ".csv"), "z_m,pressure_pa", rows);
+    rows.clear();
+    const eb::PoreGraph graph = eb::poreGraph(network);
+    for (std::size_t k = 0; k < snap.paths.size(); ++k)
+      for (int pore : snap.paths[k].pores)
+        rows.push_back({double(k), graph.centre[pore].x, graph.centre[pore].y, graph.centre[pore].z});
+    writeCsv(dataDir / ("paths-" + tag + ".csv"), "path,x_m,y_m,z_m", rows);
+    rows.clear();
+    for (const auto& c : contacts.contacts)
+      rows.push_back({p.centre[c.i].x, p.centre[c.i].y, p.centre[c.i].z, p.centre[c.j].x, p.centre[c.j].y,
+                      p.centre[c.j].z, c.force});
+    writeCsv(dataDir / ("force-chains-" + tag + ".csv"), "x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,force_n", rows);
+    snapshots.push_back(std::move(snap));
+  };
+  record(*sim);
+  {
+    const double dt = sim->timeStep();
+    const auto n = static_cast<std::size_t>(std::llround(duration / dt));
+    const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(sampleEvery / dt)));
+    Progress progress("expanded-bed gas", n);
+    for (std::size_t k = 1; k <= n; ++k) {
+      sim->step();
+      if (k % every == 0 || k == n)
+        record(*sim);
+      if ((k & 255) == 0)
+        progress.update(k, sim->time() - t0);
+    }
+    progress.finish();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+
+  {
+    std::vector<std::vector<double>> rows;
+    for (const auto& s : samples)
+      rows.push_back({s.t, s.porosity, s.height, s.dpStar, s.coordination, s.meanForce, s.strongShare,
+                      s.bottomForce, s.kinetic});
+    writeCsv(
+        dataDir / "series.csv",
+        "t_s,porosity,bed_height_m,dp_over_weight_per_area,coordination,mean_contact_force_n,strong_share,"
+        "bottom_third_mean_force_n,kinetic_energy_j",
+        rows);
+    std::vector<std::vector<double>> trows;
+    for (const auto& s : snapshots)
+      trows.push_back({s.t, s.tortuosity, double(s.paths.size()), s.profile.slope, s.profile.rSquared,
+                       s.profile.upperRms, s.profile.pressureDrop});
+    writeCsv(dataDir / "snapshots.csv",
+             "t_s,tortuosity_mean,paths,pressure_slope_pa_m,pressure_r_squared,upper_rms_pa,static_pressure_"
+             "drop_pa",
+             trows);
+  }
+
+  // The run itself.
+  CaseResult runCase;
+  runCase.name = "expanded bed: Table 1 run";
+  runCase.method = "pnm";
+  runCase.params = {{"particles", double(sim->size())},
+                    {"duration_s", duration},
+                    {"superficial_velocity_m_s", target},
+                    {"time_step_s", sim->timeStep()}};
+  runCase.metrics["wall_s"] = wall;
+  runCase.metrics["wall_s_per_simulated_s"] = wall / duration;
+  for (const auto& [k, v] : sim->fluidModel()->diagnostics())
+    runCase.metrics["pnm:" + k] = v;
+  runCase.wall_s = wall;
+  for (const auto& [k, v] : sim->effectWallSeconds())
+    runCase.effect_wall_s[k] = v;
+  runCase.effects = sim->activeEffects();
+  out.cases.push_back(runCase);
+
+  // Observations of the paper's text.
+  const std::string paper = "paper section 3.2 (text on Figs. 9-13)";
+  auto observe = [&](const std::string& name, const std::string& statement, std::optional<double> value,
+                     std::optional<bool> pass, double threshold) {
+    CaseResult c;
+    c.name = "expanded bed: " + name;
+    c.method = "pnm";
+    if (value)
+      c.metrics["decisive_quantity"] = *value;
+    c.metrics["threshold"] = threshold;
+    c.reference = ReferenceValue{threshold, paper + ": " + statement};
+    c.pass = pass;
+    out.cases.push_back(c);
+  };
+  auto at = [&](double t) { return nearest(samples, t); };
+  auto snapAt = [&](double t) { return nearest(snapshots, t); };
+  const Sample* s0 = at(0.0);
+  const Sample* s01 = at(0.01);
+  const Sample* s2 = at(0.2);
+  const Sample* s5 = at(0.5);
+  auto window = [&](double a, double b, auto get) {
+    std::vector<double> v;
+    for (const auto& s : samples)
+      if (s.t >= a - 1e-9 && s.t <= b + 1e-9)
+        v.push_back(get(s));
+    return v;
+  };
+  auto spread = [](const std::vector<double>& v) {
+    if (v.size() < 2)
+      return std::optional<double>{};
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    return std::optional<double>{*hi - *lo};
+  };
+  // Fig. 9.
+  if (s0 && s2)
+    observe("porosity rises 0-0.2 s", "porosity increases in 0-0.2 s (eps(0.2) - eps(0) > 0)",
+            s2->porosity - s0->porosity, s2->porosity - s0->porosity > 0.0, 0.0);
+  if (s01 && s2)
+    observe("dP/(W/A) falls 0-0.2 s", "pressure drop decreases in 0-0.2 s (dP*(0.2) - dP*(0.01) < 0)",
+            s2->dpStar - s01->dpStar, s2->dpStar < s01->dpStar, 0.0);
+  if (s2 && s5) {
+    observe("partial defluidisation 0.2-0.5 s: porosity",
+            "slight reduction of porosity (eps(0.5) - eps(0.2) < 0)", s5->porosity - s2->porosity,
+            s5->porosity < s2->porosity, 0.0);
+    observe("partial defluidisation 0.2-0.5 s: dP", "corresponding increase of dP (dP*(0.5) - dP*(0.2) > 0)",
+            s5->dpStar - s2->dpStar, s5->dpStar > s2->dpStar, 0.0);
+  } else {
+    observe("partial defluidisation 0.2-0.5 s", "not evaluated: the run ends before 0.5 s", std::nullopt,
+            std::nullopt, 0.0);
+  }
+  if (duration >= 0.99) {
+    // 0.005 in porosity: a tenth of the expansion the paper's Fig. 9 shows; 5 % in dP/(W/A).
+    const auto ds = spread(window(0.5, 1.0, [](const Sample& s) { return s.porosity; }));
+    observe("stable after 0.5 s: porosity",
+            "porosity stabilises after 0.5 s (max - min over 0.5-1 s < 0.005)", ds, ds && *ds < 0.005, 0.005);
+    const auto dp = spread(window(0.5, 1.0, [](const Sample& s) { return s.dpStar; }));
+    observe("stable after 0.5 s: dP", "dP/(W/A) stabilises after 0.5 s (max - min over 0.5-1 s < 0.05)", dp,
+            dp && *dp < 0.05, 0.05);
+  } else {
+    observe("stable after 0.5 s", "not evaluated: the run ends before 1 s", std::nullopt, std::nullopt, 0.0);
+  }
+  // Fig. 10.
+  const Snapshot* p0 = snapAt(0.0);
+  const Snapshot* p2 = snapAt(0.2);
+  const Snapshot* p10 = duration >= 0.99 ? snapAt(1.0) : nullptr;
+  for (const Snapshot* p : {p0, p2, p10})
+    if (p)
+      observe("pore pressure linear in height at t = " + num(p->t, 2) + " s",
+              "pore pressure varies almost linearly with height (R^2 of the line > 0.95)",
+              p->profile.rSquared, p->profile.rSquared > 0.95, 0.95);
+  if (p0 && p2)
+    observe("expanded bed: smaller pressure slope at 0.2 s",
+            "smaller slope than the packed bed (|slope(0.2)/slope(0)| < 1)",
+            std::abs(p2->profile.slope / p0->profile.slope),
+            std::abs(p2->profile.slope) < std::abs(p0->profile.slope), 1.0);
+  if (p2 && p10) {
+    observe("pressure at 0.2 s and 1 s similar",
+            "distributions at 0.2 and 1.0 s largely similar (|slope ratio - 1| < 0.2)",
+            std::abs(p2->profile.slope / p10->profile.slope - 1.0),
+            std::abs(p2->profile.slope / p10->profile.slope - 1.0) < 0.2, 0.2);
+    observe("upper bed more scattered at 0.2 s",
+            "upper pores more scattered at 0.2 s than at 1.0 s (rms ratio > 1)",
+            p2->profile.upperRms / p10->profile.upperRms, p2->profile.upperRms > p10->profile.upperRms, 1.0);
+  }
+  // Fig. 12.
+  const Snapshot* q1 = snapAt(0.1);
+  if (p0 && q1)
+    observe("tortuosity falls at 0.1 s",
+            "tortuosity decreases when the bed is fluidised at 0.1 s (L_e(0.1) - L_e(0) < 0)",
+            q1->tortuosity - p0->tortuosity, q1->tortuosity < p0->tortuosity, 0.0);
+  if (q1 && p2)
+    observe("tortuosity rises at 0.2 s", "tortuosity increases at 0.2 s (L_e(0.2) - L_e(0.1) > 0)",
+            p2->tortuosity - q1->tortuosity, p2->tortuosity > q1->tortuosity, 0.0);
+  if (duration >= 0.99) {
+    std::vector<double> late;
+    for (const auto& s : snapshots)
+      if (s.t >= 0.7 - 1e-9)
+        late.push_back(s.tortuosity);
+    const auto d = spread(late);
+    // 0.02: the step the paper's Fig. 12(b) shows between 0.1 s and 0.2 s is several times larger.
+    observe("tortuosity stable after 0.7 s", "tortuosity stable from 0.7 s (max - min over 0.7-1 s < 0.02)",
+            d, d && *d < 0.02, 0.02);
+  } else {
+    observe("tortuosity stable after 0.7 s", "not evaluated: the run ends before 1 s", std::nullopt,
+            std::nullopt, 0.0);
+  }
+  // Fig. 13.
+  if (s0 && s2)
+    observe("bottom force chains weaker at 0.2 s",
+            "force chains at the bottom much weaker at 0.2 s (mean force, lowest third, ratio to t = 0 < 1)",
+            s2->bottomForce / s0->bottomForce, s2->bottomForce < s0->bottomForce, 1.0);
+  {
+    double cnMin = INFINITY;
+    for (const auto& s : samples)
+      if (s.t > 0.0 && s.t <= 0.2 + 1e-9)
+        cnMin = std::min(cnMin, s.coordination);
+    if (s0 && std::isfinite(cnMin))
+      observe("coordination number drops at onset",
+              "the coordination number decreases (min CN over 0-0.2 s - CN(0) < 0)", cnMin - s0->coordination,
+              cnMin < s0->coordination, 0.0);
+  }
+  if (duration >= 0.99) {
+    const auto d = spread(window(0.7, 1.0, [](const Sample& s) { return s.coordination; }));
+    observe("stationary contact statistics",
+            "stationary contact statistics at the end (CN max - min over 0.7-1 s < 0.2)", d, d && *d < 0.2,
+            0.2);
+  }
+
+  // Plots (Figs. 9, 10, 12, 13).
+  auto column = [&](auto get) {
+    std::vector<double> v;
+    for (const auto& s : samples)
+      v.push_back(get(s));
+    return v;
+  };
+  const std::vector<double> t = column([](const Sample& s) { return s.t; });
+  {
+    PlotSpec spec;
+    spec.name = "expanded-bed-porosity-dp";
+    spec.title = "Bed porosity and dP/(W/A) against time (paper Fig. 9)";
+    spec.xLabel = "time since the gas was switched on (s)";
+    spec.yLabel = "porosity, dP/(W/A)";
+    spec.series = {
+        PlotSeries{"porosity", t, column([](const Sample& s) { return s.porosity; }), {}, "linepoints"},
+        PlotSeries{"dP/(W/A)", t, column([](const Sample& s) { return s.dpStar; }), {}, "linepoints"}};
+    spec.caption =
+        "Porosity of the bed below its height (99th percentile of z + r) and the pore network's pressure "
+        "drop over the bed weight per area, at the prescribed 1.5 cm/s.";
+    out.plots.push_back(makePlot(spec, context.outDir));
+  }
+  {
+    PlotSpec spec;
+    spec.name = "expanded-bed-pore-pressure";
+    spec.title = "Pore pressure against height (paper Fig. 10)";
+    spec.xLabel = "height z (m)";
+    spec.yLabel = "pore pressure (Pa)";
+    for (const Snapshot* p : {p0, p2, p10})
+      if (p)
+        spec.series.push_back(
+            PlotSeries{"t = " + num(p->t, 2) + " s", p->profile.height, p->profile.pressure, {}, "scatter"});
+    spec.caption =
+        "Pore pressures of the network of each state at the prescribed flux (quasi-static, dV/dt = 0).";
+    out.plots.push_back(makePlot(spec, context.outDir));
+  }
+  {
+    PlotSpec spec;
+    spec.name = "expanded-bed-tortuosity";
+    spec.title = "Mean tortuosity of six bottom-to-top pore paths (paper Fig. 12b)";
+    spec.xLabel = "time (s)";
+    spec.yLabel = "L_actual / L_0";
+    std::vector<double> ts, tau;
+    for (const auto& s : snapshots) {
+      ts.push_back(s.t);
+      tau.push_back(s.tortuosity);
+    }
+    spec.series = {PlotSeries{"Dijkstra, one path per sixth of the width", ts, tau, {}, "linepoints"}};
+    spec.caption =
+        "Shortest pore paths (Dijkstra on the pore graph, throat lengths as weights) from the inlet pores "
+        "of each sixth of the width to the top layer of the bed; L_0 = the path's vertical extent.";
+    out.plots.push_back(makePlot(spec, context.outDir));
+  }
+  {
+    PlotSpec spec;
+    spec.name = "expanded-bed-contacts";
+    spec.title = "Contact statistics against time (paper Fig. 13)";
+    spec.xLabel = "time (s)";
+    spec.yLabel = "coordination number; forces / mean force at t = 0";
+    const double f0 = samples.front().meanForce > 0.0 ? samples.front().meanForce : 1.0;
+    spec.series = {PlotSeries{"mean coordination number",
+                              t,
+                              column([](const Sample& s) { return s.coordination; }),
+                              {},
+                              "linepoints"},
+                   PlotSeries{"mean contact force / initial",
+                              t,
+                              column([&](const Sample& s) { return s.meanForce / f0; }),
+                              {},
+                              "linepoints"},
+                   PlotSeries{"lowest third: mean force / initial",
+                              t,
+                              column([&](const Sample& s) { return s.bottomForce / f0; }),
+                              {},
+                              "dashed"}};
+    spec.caption =
+        "Touching pairs (walls excluded) and their Hertz normal elastic force; the contacts as segments "
+        "with their force are in expanded-bed/force-chains-t*.csv.";
+    out.plots.push_back(makePlot(spec, context.outDir));
+  }
+
+  std::ostringstream md;
+  md << "## The stable expanded bed (paper section 3.2, Table 1)\n\n"
+     << "Scene `cases/" << file << "`: " << sim->size() << " glass beads of 96 um in a bed "
+     << num(box.size().x / 96e-6, 3) << " d_p wide and 3 d_p thick (periodic front and rear, floor and side "
+     << "walls), deposited under gravity for " << (scene.settling ? scene.settling->duration : 0.0)
+     << " s with the gas off, then gas from the bottom at a prescribed superficial velocity of "
+     << target * 100 << " cm/s for " << duration << " s (dt = " << num(sim->timeStep(), 3)
+     << " s, 0.2 x the Rayleigh step). "
+     << "Wall time " << num(wall, 4) << " s (" << num(wall / duration, 4) << " s per simulated s, "
+     << context.threads << " threads).\n\n"
+     << "| t (s) | porosity | height (d_p) | dP/(W/A) | CN | mean F (N) | F lowest third (N) "
+        "|\n|---|---|---|---|---|---|---|\n";
+  for (const auto& s : samples)
+    if (std::abs(std::remainder(s.t, 0.1)) < 1e-6 || &s == &samples.back() || std::abs(s.t - 0.05) < 1e-6)
+      md << "| " << num(s.t, 3) << " | " << num(s.porosity) << " | " << num(s.height / 96e-6, 4) << " | "
+         << num(s.dpStar) << " | " << num(s.coordination) << " | " << num(s.meanForce, 3) << " | "
+         << num(s.bottomForce, 3) << " |\n";
+  md << "\n| snapshot t (s) | mean tortuosity (paths) | pressure slope (Pa/m) | R^2 | upper-half rms (Pa) |\n"
+        "|---|---|---|---|---|\n";
+  for (const auto& s : snapshots)
+    md << "| " << num(s.t, 3) << " | " << num(s.tortuosity) << " (" << s.paths.size() << ") | "
+       << num(s.profile.slope) << " | " << num(s.profile.rSquared) << " | " << num(s.profile.upperRms, 3)
+       << " |\n";
+  md << "\nThe data behind the figures is in `expanded-bed/` (series.csv, snapshots.csv, "
+        "pore-pressure-t*.csv, "
+        "paths-t*.csv, force-chains-t*.csv); docs/expanded_bed.md explains each measurement.\n\n";
+  out.markdown += md.str();
+}
+
+} // namespace
+
+std::unique_ptr<Suite> makeExpandedBedSuite() {
+  return std::make_unique<ExpandedBedSuite>();
+}
+
+} // namespace harness

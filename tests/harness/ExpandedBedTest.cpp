@@ -1,0 +1,164 @@
+// The expanded-bed suite's parts (issue 17): `porebench umb` (the paper's Eq. 11 and the regular
+// tetrahedron behind Eqs. 12-14, through the real binary), the alpha/beta refit, and the
+// measurements of harness/suites/ExpandedBedAnalysis against closed forms:
+// - umb: Table 2 case 5 (the Table 1 powder) within the paper's 10 % band of its 1.8 cm/s; a
+//   porosity outside 0.3-0.7 is exit code 2 naming --porosity; --tetrahedron reports the printed
+//   fits' R^2 (>= 0.98: the paper's fits have 0.989-0.998 against its own data);
+// - fitAlphaBeta recovers alpha, beta from u_mb generated with them (1e-9);
+// - Hertz force of one contact of known overlap; the coordination of a simple-cubic lattice
+//   compressed by a small overlap is 6 (periodic in x, y, z);
+// - Dijkstra and the paper's recursive depth-first search find the same shortest bottom-to-top
+//   path length on a small bed's pore graph (the cross-check the issue asks for);
+// - the quasi-static pore pressure of a fixed bed is linear in height (R^2 > 0.98).
+#include "dem/PackingGenerator.hpp"
+#include "dempnm/FlowNetwork.hpp"
+#include "harness/Json.hpp"
+#include "harness/suites/ExpandedBedAnalysis.hpp"
+#include "harness/suites/ExpandedBedParts.hpp"
+#include "reference/umb_correlation/umb_correlation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+namespace eb = harness::expanded_bed;
+
+namespace {
+
+struct Result {
+  int exitCode;
+  std::string output;
+};
+
+Result porebench(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / ("porebench_umb_" + std::to_string(getpid()) + ".txt");
+  const std::string command = std::string(POREBENCH_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(log);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+TEST(UmbCommand, Table2Case5WithinPaperBand) {
+  const Result r = porebench("umb --hamaker 6.5e-21 --diameter 96e-6 --density 2460 --porosity 0.462");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto j = harness::Json::parse(r.output);
+  EXPECT_NEAR(j["u_mb_cm_s"].get<double>() / 1.80, 1.0, 0.10);
+  // The same value as the reference header (the command adds nothing of its own).
+  EXPECT_DOUBLE_EQ(j["u_mb_m_s"].get<double>(),
+                   reference::umb_correlation::minimumBubblingVelocity(6.5e-21, 96e-6, 2460, 0.462));
+}
+
+TEST(UmbCommand, AlphaBetaOptionsChangeTheResult) {
+  const Result a = porebench("umb --hamaker 6.5e-21 --diameter 96e-6 --density 2460 --porosity 0.462");
+  const Result b =
+      porebench("umb --hamaker 6.5e-21 --diameter 96e-6 --density 2460 --porosity 0.462 --beta 17");
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  EXPECT_NEAR(harness::Json::parse(b.output)["u_mb_m_s"].get<double>() /
+                  harness::Json::parse(a.output)["u_mb_m_s"].get<double>(),
+              0.5, 1e-12); // u_mb ~ 1 / beta
+}
+
+TEST(UmbCommand, PorosityOutsideRangeIsBadInput) {
+  const Result r = porebench("umb --hamaker 6.5e-21 --diameter 96e-6 --density 2460 --porosity 0.8");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("--porosity"), std::string::npos) << r.output;
+  EXPECT_EQ(porebench("umb").exitCode, 2);
+}
+
+TEST(UmbCommand, TetrahedronReportsPrintedFits) {
+  const Result r = porebench("umb --tetrahedron");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto j = harness::Json::parse(r.output);
+  for (const char* q : {"side_over_d", "throat_diameter_over_d", "throat_length_over_d"}) {
+    EXPECT_GE(j[q]["r_squared_printed_fit"].get<double>(), 0.98) << q;
+    EXPECT_LE(j[q]["max_rel_deviation_printed_fit"].get<double>(), 0.03) << q;
+  }
+}
+
+TEST(ExpandedBed, FitAlphaBetaRecoversGeneratingValues) {
+  reference::umb_correlation::Parameters p;
+  p.alpha = 0.4;
+  p.beta = 6.0;
+  std::vector<eb::CalibrationPoint> pts;
+  for (const auto& r : reference::umb_correlation::kTable2)
+    pts.push_back(
+        {r.hamaker, r.diameter, r.density, r.epsMb,
+         reference::umb_correlation::minimumBubblingVelocity(r.hamaker, r.diameter, r.density, r.epsMb, p)});
+  const eb::AlphaBeta f = eb::fitAlphaBeta(pts);
+  EXPECT_NEAR(f.alpha, 0.4, 1e-9);
+  EXPECT_NEAR(f.beta, 6.0, 1e-9);
+}
+
+TEST(ExpandedBed, HertzForceOfOneContact) {
+  dem::Packing p;
+  p.box = dem::Box{{-1, -1, -1}, {1, 1, 1}};
+  const double r = 1e-3, delta = 1e-5;
+  p.centre = {{0, 0, 0}, {2 * r - delta, 0, 0}};
+  p.radius = {r, r};
+  const auto s = eb::contactStatistics(p, 1e7, 0.25);
+  ASSERT_EQ(s.contacts.size(), 1u);
+  const double eStar = 1e7 / (2 * (1 - 0.0625)), rStar = r / 2;
+  EXPECT_NEAR(s.contacts[0].force / (4.0 / 3.0 * eStar * std::sqrt(rStar) * std::pow(delta, 1.5)), 1.0,
+              1e-12);
+  EXPECT_DOUBLE_EQ(s.coordination, 1.0);
+}
+
+TEST(ExpandedBed, SimpleCubicCoordinationIsSix) {
+  dem::Packing p;
+  const double a = 1e-3, r = 0.501e-3;
+  const int n = 4;
+  p.box = dem::Box{{0, 0, 0}, {n * a, n * a, n * a}};
+  p.periodic = {true, true, true};
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        p.centre.push_back({(i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a});
+        p.radius.push_back(r);
+      }
+  EXPECT_DOUBLE_EQ(eb::contactStatistics(p, 1e7, 0.25).coordination, 6.0);
+}
+
+dempnm::FlowNetwork smallBedNetwork(int seed) {
+  dem::PermeabilityProblem problem;
+  problem.packing = dem::randomPacking(dem::Box{{0, 0, 0}, {0.004, 0.004, 0.006}}, {true, true, false}, 0.45,
+                                       0.0005, 0.0, seed);
+  problem.viscosity = 1.8e-5;
+  return dempnm::FlowNetwork(problem, {});
+}
+
+TEST(ExpandedBed, DijkstraAgreesWithDepthFirstSearch) {
+  const dempnm::FlowNetwork net = smallBedNetwork(3);
+  const eb::PoreGraph g = eb::poreGraph(net);
+  std::vector<int> inlet;
+  for (std::size_t i = 0; i < g.inlet.size(); ++i)
+    if (g.inlet[i])
+      inlet.push_back(static_cast<int>(i));
+  ASSERT_FALSE(inlet.empty());
+  const double zTop = 0.0025; // a shallow target keeps the exhaustive search small
+  for (int s : {inlet.front(), inlet[inlet.size() / 2]}) {
+    const eb::PorePath d = eb::dijkstraToTop(g, {s}, zTop);
+    const eb::PorePath f = eb::depthFirstToTop(g, {s}, zTop);
+    ASSERT_FALSE(d.pores.empty());
+    EXPECT_NEAR(d.length, f.length, 1e-12 * d.length);
+    EXPECT_GE(d.tortuosity, 1.0);
+  }
+}
+
+TEST(ExpandedBed, FixedBedPressureIsLinearInHeight) {
+  dempnm::FlowNetwork net = smallBedNetwork(5);
+  const eb::PressureProfile pr = eb::pressureProfile(net, 0.015, 0.006);
+  EXPECT_GT(pr.rSquared, 0.98);
+  EXPECT_LT(pr.slope, 0.0);
+  EXPECT_NEAR(net.superficialVelocity() / 0.015, 1.0, 1e-9);
+}
+
+} // namespace
