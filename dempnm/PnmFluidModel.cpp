@@ -293,6 +293,15 @@ void PnmFluidModel::solveAtPrescribedFlux(double time) {
                            " Pa); raise pnm.max_flux_iterations or check the inertial term");
 }
 
+void PnmFluidModel::setSuperficialVelocity(double u) {
+  if (!(options_.superficialVelocity > 0.0))
+    throw std::invalid_argument("PnmFluidModel::setSuperficialVelocity: the model was built without the "
+                                "prescribed-flux inlet (superficial_velocity = 0)");
+  if (!(u > 0.0) || !std::isfinite(u))
+    throw std::invalid_argument("PnmFluidModel::setSuperficialVelocity: the velocity must be > 0 m/s");
+  options_.superficialVelocity = u;
+}
+
 double PnmFluidModel::superficialRelativeVelocity() const {
   return network_ ? network_->superficialVelocity() : 0.0;
 }

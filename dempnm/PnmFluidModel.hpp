@@ -88,6 +88,11 @@ public:
   dem::Vec3 meanFluidVelocity() const override { return {0.0, 0.0, meanFluidVelocity_}; } // along z only
   std::vector<std::pair<std::string, double>> diagnostics() const override;
 
+  // A new prescribed superficial velocity (m/s, > 0) from the next exchange on, for velocity ramps
+  // (the u_mb sweep of the expanded-bed suite). Throws std::invalid_argument if the model was not
+  // built with superficialVelocity > 0 or u is not > 0.
+  void setSuperficialVelocity(double u);
+
   // After the last exchange:
   double pressureDrop() const { return pressureDrop_; } // Pa
   double superficialRelativeVelocity() const;           // Q / A along z, m/s

@@ -56,7 +56,8 @@ AlphaBeta fitAlphaBeta(const std::vector<CalibrationPoint>& points) {
   return {a1 / a2, 1.0 / a2};
 }
 
-void addCorrelationPart(const SuiteContext& context, SuiteResult& out) {
+void addCorrelationPart(const SuiteContext& context, const std::vector<SimulatedUmb>& simulated,
+                        SuiteResult& out) {
   const std::string src = "paper section 3.3 (reference/umb_correlation)";
   std::ostringstream md;
 
@@ -150,8 +151,84 @@ void addCorrelationPart(const SuiteContext& context, SuiteResult& out) {
      << " (paper: 0.28, 8.5); judged on Table 3's u_mb,sim only: "
      << "largest deviation " << num(100 * worstRefit, 3)
      << " % (Eq. 11 with the paper's alpha, beta: " << num(100 * worstRecomputedVsSim, 3)
-     << " %). Our own simulated u_mb (a velocity sweep of the Table 2 and 3 powders) is not yet run, so the "
-        "calibration set is the paper's Table 2 (docs/expanded_bed.md).\n\n";
+     << " %). This refit uses the paper's Table 2 values; the refit on our own runs follows.\n\n";
+
+  // Our simulated u_mb: against the paper, and the refit on our Table 2 runs judged on our Table 3 runs.
+  std::vector<double> oursPredicted, oursSimulated;
+  std::vector<CalibrationPoint> ours2;
+  std::vector<const SimulatedUmb*> ours3;
+  if (!simulated.empty()) {
+    md << "### u_mb measured in simulation (velocity ramp, ExpandedBedUmb.cpp)\n\n"
+          "| table, case | u_mb paper (cm/s) | ours (cm/s) at sigma > "
+       << num(simulated.front().threshold)
+       << " | at half / double threshold | eps_mb paper / ours | Eq. 11 at our eps_mb (cm/s) | deviation "
+          "from paper | "
+          "wall (s) |\n|---|---|---|---|---|---|---|---|\n";
+  }
+  for (const SimulatedUmb& r : simulated) {
+    const UmbCase& c = r.input;
+    const bool found = std::isfinite(r.umb) && std::isfinite(r.epsMb) && r.epsMb > 0.3 && r.epsMb < 0.7;
+    const double eq11 = found ? uc::minimumBubblingVelocity(c.hamaker, c.diameter, c.density, r.epsMb) : NAN;
+    if (found) {
+      oursPredicted.push_back(100 * eq11);
+      oursSimulated.push_back(100 * r.umb);
+      if (c.table == 2)
+        ours2.push_back({c.hamaker, c.diameter, c.density, r.epsMb, r.umb});
+      else
+        ours3.push_back(&r);
+    }
+    CaseResult k;
+    k.name = "umb simulated: Table " + std::to_string(c.table) + " case " + std::to_string(c.caseNo);
+    k.method = "pnm";
+    k.params = {{"hamaker_j", c.hamaker}, {"diameter_m", c.diameter}, {"density_kg_m3", c.density}};
+    k.metrics = {{"umb_m_s", r.umb},
+                 {"eps_mb", r.epsMb},
+                 {"umb_half_threshold_m_s", r.umbLowThreshold},
+                 {"umb_double_threshold_m_s", r.umbHighThreshold},
+                 {"threshold_sigma_porosity", r.threshold}};
+    k.reference = ReferenceValue{c.umbReference, src + ", Table " + std::to_string(c.table)};
+    k.tolerance = 0.20; // the target: within 20 % of the paper's u_mb (the network changed since)
+    k.pass = found && std::abs(r.umb / c.umbReference - 1.0) <= 0.20;
+    k.wall_s = r.wall_s;
+    out.cases.push_back(k);
+    md << "| " << c.table << ", " << c.caseNo << " | " << num(100 * c.umbReference, 3) << " | "
+       << num(100 * r.umb, 3) << " | " << num(100 * r.umbLowThreshold, 3) << " / "
+       << num(100 * r.umbHighThreshold, 3) << " | " << c.epsReference << " / " << num(r.epsMb, 3) << " | "
+       << num(100 * eq11, 3) << " | "
+       << (found ? num(100 * (r.umb / c.umbReference - 1.0), 3) + " %" : std::string("no onset")) << " | "
+       << num(r.wall_s, 3) << " |\n";
+  }
+  if (!simulated.empty()) {
+    CaseResult k;
+    k.name = "umb simulated: alpha, beta refitted on our Table 2 runs, judged on our Table 3 runs";
+    k.method = "pnm";
+    if (ours2.size() >= 2) {
+      const AlphaBeta f = fitAlphaBeta(ours2);
+      k.params = {{"alpha", f.alpha}, {"beta", f.beta}, {"calibration_runs", double(ours2.size())}};
+      uc::Parameters q;
+      q.alpha = f.alpha;
+      q.beta = f.beta;
+      double worst = 0.0;
+      for (const SimulatedUmb* r : ours3)
+        worst = std::max(worst, std::abs(uc::minimumBubblingVelocity(r->input.hamaker, r->input.diameter,
+                                                                     r->input.density, r->epsMb, q) /
+                                             r->umb -
+                                         1.0));
+      md << "\nRefit on our " << ours2.size() << " Table 2 runs: alpha = " << num(f.alpha)
+         << ", beta = " << num(f.beta)
+         << (ours3.empty() ? "; no Table 3 run to judge it on (full mode runs them).\n\n"
+                           : "; largest deviation on our " + std::to_string(ours3.size()) +
+                                 " Table 3 runs: " + num(100 * worst, 3) + " %.\n\n");
+      if (!ours3.empty()) {
+        k.metrics["max_rel_deviation_table3"] = worst;
+        k.tolerance = 0.10;
+        k.pass = worst <= 0.10;
+      }
+    } else {
+      md << "\nFewer than two Table 2 runs found an onset: no refit.\n\n";
+    }
+    out.cases.push_back(k);
+  }
 
   // Parity plot (Figs. 15-16) with the +-10 % band.
   {
@@ -161,12 +238,15 @@ void addCorrelationPart(const SuiteContext& context, SuiteResult& out) {
     spec.xLabel = "u_mb by Eq. 11 (cm/s)";
     spec.yLabel = "u_mb simulated (cm/s)";
     const std::vector<double> band{0.3, 3.0};
-    spec.series = {PlotSeries{"Table 2 (paper DEM-PNM, calibration)", predicted2, printed2, {}, "scatter"},
-                   PlotSeries{"Table 3 (paper sim vs Eq. 11 recomputed)", recomputed3, sim3, {}, "scatter"},
-                   PlotSeries{"Table 3 (paper sim vs printed u_mb,pred)", printedPred3, sim3, {}, "scatter"},
-                   PlotSeries{"y = x", band, band, {}, "line"},
-                   PlotSeries{"+10 %", band, {0.33, 3.3}, {}, "dashed"},
-                   PlotSeries{"-10 %", band, {0.27, 2.7}, {}, "dashed"}};
+    spec.series = {
+        PlotSeries{"Table 2 (paper DEM-PNM, calibration)", predicted2, printed2, {}, "scatter"},
+        PlotSeries{"Table 3 (paper sim vs Eq. 11 recomputed)", recomputed3, sim3, {}, "scatter"},
+        PlotSeries{"Table 3 (paper sim vs printed u_mb,pred)", printedPred3, sim3, {}, "scatter"},
+        PlotSeries{
+            "ours (velocity ramp) vs Eq. 11 at our eps_mb", oursPredicted, oursSimulated, {}, "scatter"},
+        PlotSeries{"y = x", band, band, {}, "line"},
+        PlotSeries{"+10 %", band, {0.33, 3.3}, {}, "dashed"},
+        PlotSeries{"-10 %", band, {0.27, 2.7}, {}, "dashed"}};
     spec.caption =
         "Parity of u_mb: the paper's simulated values against Eq. 11 (alpha 0.28, beta 8.5); Table 3 "
         "both against the printed prediction column and against Eq. 11 recomputed from the printed "

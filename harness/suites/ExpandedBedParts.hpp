@@ -5,11 +5,14 @@
 //                               on a calibration set and judged on Table 3 only, the parity plot
 //                               with the +-10 % band (Figs. 15-16), and the regular tetrahedron
 //                               behind Eqs. 12-14 against the printed fits.
+//   ExpandedBedUmb.cpp          u_mb measured in simulation: a velocity ramp per powder, bubbling
+//                               onset by the porosity's temporal fluctuation.
 //   ExpandedBedAnalysis.*       the measurements on one state of the bed (pure functions).
 #pragma once
 
 #include "harness/Suite.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace harness::expanded_bed {
@@ -24,7 +27,27 @@ struct AlphaBeta {
 };
 AlphaBeta fitAlphaBeta(const std::vector<CalibrationPoint>& points);
 
-// Appends the correlation and tetrahedron cases, plots and markdown to `result`.
-void addCorrelationPart(const SuiteContext& context, SuiteResult& result);
+// One powder of Table 2 or 3 and the paper's values for it.
+struct UmbCase {
+  int table = 2, caseNo = 0;
+  double hamaker = 0.0, diameter = 0.0, density = 0.0; // SI
+  double umbReference = 0.0; // m/s, the paper's u_mb (Table 2) or u_mb,sim (Table 3)
+  double epsReference = 0.0; // the paper's eps_mb
+};
+struct SimulatedUmb {
+  UmbCase input;
+  std::vector<double> velocity, meanPorosity, sigma; // per ramp step
+  double threshold = 0.0;                            // on sigma
+  double umb = NAN, epsMb = NAN;                     // at the threshold; NaN: no onset in the ramp
+  double umbLowThreshold = NAN, umbHighThreshold = NAN;
+  double wall_s = 0.0;
+};
+// The ramp of ExpandedBedUmb.cpp (quick: shorter holds).
+SimulatedUmb simulateUmb(const UmbCase& c, bool quick, int threads);
+
+// Appends the correlation and tetrahedron cases, plots and markdown to `result`; `simulated` are our
+// own u_mb runs (Table 2 ones are the calibration set of the refit, Table 3 ones its judges).
+void addCorrelationPart(const SuiteContext& context, const std::vector<SimulatedUmb>& simulated,
+                        SuiteResult& result);
 
 } // namespace harness::expanded_bed

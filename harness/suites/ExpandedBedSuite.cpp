@@ -3,7 +3,7 @@
 // (section 3.3, ExpandedBedCorrelation.cpp).
 //
 // The run: cases/expanded_bed/table1.toml (full: 3 500 beads, 1 s of gas) or table1_quick.toml
-// (quick: 1 167 beads in a third of the width, 0.2 s), deposited by the scene's settling stage, then
+// (quick: 583 beads in a sixth of the width, 0.2 s), deposited by the scene's settling stage, then
 // coupled to the pore network at the prescribed superficial velocity of 1.5 cm/s. Every `sample` of
 // simulated time the suite records the bed porosity and height, dP/(W/A) (W = N m_p g, A the
 // cross-section; the paper's Fig. 9) and the contact statistics (Fig. 13); every `snapshot` the pore
@@ -26,10 +26,12 @@
 #include "harness/suites/ExpandedBedAnalysis.hpp"
 #include "harness/suites/ExpandedBedParts.hpp"
 #include "harness/suites/Suites.hpp"
+#include "reference/umb_correlation/umb_correlation.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -47,6 +49,28 @@ std::string num(double v, int precision = 4) {
   o.precision(precision);
   o << v;
   return o.str();
+}
+
+// EXPANDED_BED_PARTS=bed,umb (a developer knob, like PERIODIC_CELL_PARTS) picks the parts; by
+// default the full suite runs both and --quick only the bed (the two quick u_mb ramps take several
+// minutes, more than suite quick can spare: EXPANDED_BED_PARTS=bed,umb adds them).
+std::string partsToRun(bool quick) {
+  const char* env = std::getenv("EXPANDED_BED_PARTS");
+  return env ? std::string(env) : quick ? "bed" : "bed,umb";
+}
+
+// The powders of the u_mb ramps: quick, Table 2 cases 1 and 5 (the Table 1 beads at two Hamaker
+// constants); full, all 14 of Table 2 and the 10 of Table 3 (reference: its u_mb,sim column).
+std::vector<eb::UmbCase> umbCases(bool quick) {
+  namespace uc = reference::umb_correlation;
+  std::vector<eb::UmbCase> cases;
+  for (const auto& r : uc::kTable2)
+    if (!quick || r.caseNo == 1 || r.caseNo == 5)
+      cases.push_back({2, r.caseNo, r.hamaker, r.diameter, r.density, r.umb, r.epsMb});
+  if (!quick)
+    for (const auto& r : uc::kTable3)
+      cases.push_back({3, r.caseNo, r.hamaker, r.diameter, r.density, r.umbSimulated, r.epsMb});
+  return cases;
 }
 
 struct Sample {
@@ -83,8 +107,14 @@ public:
   SuiteResult run(const SuiteContext& context) override {
     SuiteResult out;
     out.suite = name();
-    runBed(context, out);
-    eb::addCorrelationPart(context, out);
+    const std::string parts = partsToRun(context.quick);
+    if (parts.find("bed") != std::string::npos)
+      runBed(context, out);
+    std::vector<eb::SimulatedUmb> simulated;
+    if (parts.find("umb") != std::string::npos)
+      for (const eb::UmbCase& c : umbCases(context.quick))
+        simulated.push_back(eb::simulateUmb(c, context.quick, context.threads));
+    eb::addCorrelationPart(context, simulated, out);
     return out;
   }
 
@@ -327,7 +357,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
               "pore pressure varies almost linearly with height (R^2 of the line > 0.95)",
               p->profile.rSquared, p->profile.rSquared > 0.95, 0.95);
   if (p0 && p2)
-    observe("expanded bed: smaller pressure slope at 0.2 s",
+    observe("smaller pressure slope at 0.2 s than at 0",
             "smaller slope than the packed bed (|slope(0.2)/slope(0)| < 1)",
             std::abs(p2->profile.slope / p0->profile.slope),
             std::abs(p2->profile.slope) < std::abs(p0->profile.slope), 1.0);
@@ -478,7 +508,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
      << "| t (s) | porosity | height (d_p) | dP/(W/A) | CN | mean F (N) | F lowest third (N) "
         "|\n|---|---|---|---|---|---|---|\n";
   for (const auto& s : samples)
-    if (std::abs(std::remainder(s.t, 0.1)) < 1e-6 || &s == &samples.back() || std::abs(s.t - 0.05) < 1e-6)
+    if (std::abs(std::remainder(s.t, 0.05)) < 0.25 * sampleEvery || &s == &samples.back())
       md << "| " << num(s.t, 3) << " | " << num(s.porosity) << " | " << num(s.height / 96e-6, 4) << " | "
          << num(s.dpStar) << " | " << num(s.coordination) << " | " << num(s.meanForce, 3) << " | "
          << num(s.bottomForce, 3) << " |\n";
