@@ -23,8 +23,8 @@ const std::map<std::string, SuiteFactory>& suiteRegistry() {
 }
 
 const std::vector<std::string>& quickSuiteParts() {
-  static const std::vector<std::string> parts = {"dem",       "periodic-cell", "bed",
-                                                 "stability", "permeability",  "cost"};
+  static const std::vector<std::string> parts = {"dem",          "periodic-cell", "bed",         "stability",
+                                                 "permeability", "cost",          "expanded-bed"};
   return parts;
 }
 

@@ -157,6 +157,7 @@ void addCorrelationPart(const SuiteContext& context, const std::vector<Simulated
   std::vector<double> oursPredicted, oursSimulated;
   std::vector<CalibrationPoint> ours2;
   std::vector<const SimulatedUmb*> ours3;
+  std::ostringstream steps;
   if (!simulated.empty()) {
     md << "### u_mb measured in simulation (velocity ramp, ExpandedBedUmb.cpp)\n\n"
           "| table, case | u_mb paper (cm/s) | ours (cm/s) at sigma > "
@@ -197,7 +198,18 @@ void addCorrelationPart(const SuiteContext& context, const std::vector<Simulated
        << num(100 * eq11, 3) << " | "
        << (found ? num(100 * (r.umb / c.umbReference - 1.0), 3) + " %" : std::string("no onset")) << " | "
        << num(r.wall_s, 3) << " |\n";
+    steps << "| " << c.table << ", " << c.caseNo << " |";
+    for (std::size_t k = 0; k < r.velocity.size(); ++k)
+      steps << " " << num(100 * r.velocity[k], 3) << ": " << num(r.meanPorosity[k], 3) << " / "
+            << num(r.sigma[k], 2) << (k + 1 < r.velocity.size() ? ";" : "");
+    steps << " |\n";
   }
+  if (!simulated.empty())
+    md << "\nPer ramp step, u (cm/s): mean porosity / its standard deviation over the second half of the "
+          "hold "
+          "(the indicator; a blown-out step has no samples, sigma = inf):\n\n| table, case | steps "
+          "|\n|---|---|\n"
+       << steps.str() << "\n";
   if (!simulated.empty()) {
     CaseResult k;
     k.name = "umb simulated: alpha, beta refitted on our Table 2 runs, judged on our Table 3 runs";
