@@ -7,8 +7,8 @@
 // each held for `hold` seconds. Over the second half of each hold the bed porosity (ExpandedBedAnalysis)
 // is sampled every 1 ms; its standard deviation sigma_k is the bubbling indicator.
 // Criterion: the onset of bubbling is the first step whose sigma_k exceeds the threshold
-// (kSigma = 0.004: a fixed bed's porosity, by the 99th-percentile height, moves by one bead layer's
-// quantisation ~0.003 in this small bed; docs/expanded_bed.md) or whose bed leaves the box (a blow-out
+// (kSigma = 0.004: 5-9x the sigma of the expanded bed at 0.5-0.7 u_ref, 0.00045-0.00088 measured in the
+// quick ramps of Table 2 cases 1 and 5; docs/expanded_bed.md) or whose bed leaves the box (a blow-out
 // stops the coupled run with dem::InstabilityError); u_mb is that step's velocity and eps_mb the mean
 // porosity of the step before it (the last expanded state). Sensitivity: the onset is reported
 // again for kSigma / 2 and 2 kSigma.
