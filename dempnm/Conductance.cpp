@@ -9,16 +9,37 @@
 namespace dempnm {
 namespace {
 
-// Paper Eq. 5 viscous term with D* = sqrt(4 A_f / pi): g = A_f D*^2 / (32 mu L) = A_f^2 / (8 pi mu L).
-ThroatLaw thompsonFogler(const ThroatGeometry& t, double mu) {
+// Paper Eq. 5 viscous term with D* = sqrt(4 A_f / pi): g = A_f D*^2 / (32 C_s mu L).
+ThroatLaw thompsonFogler(const ThroatGeometry& t, const LawParameters& p) {
   const double d = std::sqrt(4.0 * t.fluidArea / std::numbers::pi);
-  return {t.fluidArea * d * d / (32.0 * mu * t.length), d};
+  return {t.fluidArea * d * d / (32.0 * p.shapeFactor * p.viscosity * t.length), d};
 }
 
 // Chareyre et al. 2012: g = A_f (2 R_h)^2 / (8 mu L).
-ThroatLaw chareyreHydraulicRadius(const ThroatGeometry& t, double mu) {
-  return {0.5 * t.fluidArea * t.hydraulicRadius * t.hydraulicRadius / (mu * t.length),
+ThroatLaw chareyreHydraulicRadius(const ThroatGeometry& t, const LawParameters& p) {
+  return {0.5 * t.fluidArea * t.hydraulicRadius * t.hydraulicRadius / (p.viscosity * t.length),
           4.0 * t.hydraulicRadius};
+}
+
+// Paper Eq. 5 inertial term rho L U^2 / (2 D*), U = q / A_f.
+double paperEq5(const ThroatGeometry& w, const ThroatLaw& law, double, double, double rho) {
+  if (!(law.inertialDiameter > 0.0) || !(w.fluidArea > 0.0))
+    return 0.0;
+  return rho * w.length / (2.0 * law.inertialDiameter * w.fluidArea * w.fluidArea);
+}
+
+// Sudden contraction + Borda-Carnot expansion at a window narrower than its smaller pore (White,
+// Fluid Mechanics, section 6.9): K = 0.42 (1 - sigma) + (1 - sigma)^2.
+double constriction(const ThroatGeometry& w, const ThroatLaw&, double voidA, double voidB, double rho) {
+  const double v = std::min(voidA, voidB);
+  if (!(w.fluidArea > 0.0) || !(v > 0.0))
+    return 0.0;
+  const double dp = std::cbrt(6.0 * v / std::numbers::pi);
+  const double sigma = w.fluidArea / (0.25 * std::numbers::pi * dp * dp);
+  if (sigma >= 1.0)
+    return 0.0;
+  const double k = 0.42 * (1.0 - sigma) + (1.0 - sigma) * (1.0 - sigma);
+  return k * rho / (2.0 * w.fluidArea * w.fluidArea);
 }
 
 } // namespace
@@ -26,7 +47,7 @@ ThroatLaw chareyreHydraulicRadius(const ThroatGeometry& t, double mu) {
 const std::vector<ConductanceLaw>& conductanceLaws() {
   static const std::vector<ConductanceLaw> laws{
       {"thompson_fogler", &thompsonFogler, false,
-       "paper Eq. 5; Thompson & Fogler 1997, AIChE J. 43:1377 (D* area-equivalent)"},
+       "paper Eq. 5; Thompson & Fogler 1997, AIChE J. 43:1377 (D* area-equivalent, shape factor C_s)"},
       {"chareyre_hydraulic_radius", &chareyreHydraulicRadius, true,
        "Chareyre, Cortis, Catalano, Barthelemy 2012, Transp. Porous Media 94:595"},
   };
@@ -43,11 +64,11 @@ const ConductanceLaw& conductanceLaw(const std::string& name) {
   throw std::invalid_argument("pnm: unknown conductance law '" + name + "'; known laws: " + known);
 }
 
-std::vector<ThroatLaw> throatLaws(const NetworkGeometry& geometry, const ConductanceLaw& law,
-                                  double viscosity) {
-  std::vector<ThroatLaw> out(geometry.throats.size());
+std::vector<ThroatLaw> throatLaws(const std::vector<ThroatGeometry>& throats, const ConductanceLaw& law,
+                                  const LawParameters& parameters) {
+  std::vector<ThroatLaw> out(throats.size());
   for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = law.function(geometry.throats[i], viscosity);
+    out[i] = law.function(throats[i], parameters);
   if (law.clampToMedian && !out.empty()) {
     std::vector<double> g;
     g.reserve(out.size());
@@ -58,11 +79,36 @@ std::vector<ThroatLaw> throatLaws(const NetworkGeometry& geometry, const Conduct
       std::nth_element(g.begin(), g.begin() + g.size() / 2, g.end());
       const double median = g[g.size() / 2];
       for (ThroatLaw& t : out)
-        if (t.conductance > 0.0 || geometry.throats[&t - out.data()].fluidArea > 0.0)
+        if (t.conductance > 0.0 || throats[&t - out.data()].fluidArea > 0.0)
           t.conductance = std::clamp(t.conductance, 1e-4 * median, 1e2 * median);
     }
   }
   return out;
+}
+
+const std::vector<InertialLaw>& inertialLaws() {
+  static const std::vector<InertialLaw> laws{
+      {"paper_eq5", &paperEq5, "paper Eq. 5, rho L U^2 / (2 D*) at every window"},
+      {"constriction", &constriction,
+       "sudden contraction + Borda-Carnot expansion at windows narrower than the pore; White, Fluid "
+       "Mechanics, section 6.9"},
+  };
+  return laws;
+}
+
+const InertialLaw& inertialLaw(const std::string& name) {
+  for (const InertialLaw& law : inertialLaws())
+    if (name == law.name)
+      return law;
+  throw std::invalid_argument("pnm: unknown inertial law '" + name +
+                              "'; known laws: " + "paper_eq5, constriction");
+}
+
+std::vector<std::string> inertialLawNames() {
+  std::vector<std::string> names;
+  for (const InertialLaw& law : inertialLaws())
+    names.emplace_back(law.name);
+  return names;
 }
 
 } // namespace dempnm

@@ -1,21 +1,38 @@
-// Conductance: throat laws of the pore network, registered by name (PnmOptions::conductance).
+// Conductance: throat laws of the pore network, registered by name (PnmOptions::conductance and
+// PnmOptions::inertialLaw). Each law applies to one window (a facet, or the merged facets between
+// two merged pores, PoreMerge.hpp).
 //
-// Every law gives, for one throat, the viscous conductance g = q / dP (m^3 / (Pa s)) and the
-// diameter D* used by the inertial term of the paper's Eq. 5,
-//   dP = 32 mu L U / D*^2 + rho L U^2 / (2 D*),   U = q / A_f,
-// so that with the inertial term dP = q / g + b q^2 with b = rho L / (2 D* A_f^2).
+// Every viscous law gives the conductance g = q / dP (m^3 / (Pa s)) and the diameter D* of the
+// paper's Eq. 5,
+//   dP = 32 C_s mu L U / D*^2 + (inertial loss),   U = q / A_f,
+// so that dP = q / g + b q^2 with the inertial coefficient b of the inertial law.
 //
+// Viscous laws:
 // - "thompson_fogler": the paper's Eq. 5 (Thompson & Fogler 1997 as used by the paper) with
-//   D* = sqrt(4 A_f / pi), the area-equivalent diameter of the throat, and L the distance between
-//   the pore centres: g = A_f D*^2 / (32 mu L). Why this D*: it reproduces the paper's own throat
-//   correlation (Eq. 12, D_throat = (1.07 eps^1.86 + 0.192) d) for its regular-tetrahedron pore unit
-//   within 1-3 % over eps = 0.33-0.77 (the hydraulic diameter 4 A_f / P_f is 17-90 % off and the
-//   inscribed circle 20-35 % off; docs/pnm.md, 'Throat laws'), and L = 2 x inradius reproduces its
-//   Eq. 13 L_throat within 1-2 %.
+//   D* = sqrt(4 A_f / pi), the area-equivalent diameter, and L the distance between the pore
+//   centres: g = A_f D*^2 / (32 C_s mu L). C_s is the throat shape factor (PnmOptions::
+//   shapeFactor): the paper says D* carries one and does not give it; C_s = 1 (the default) is the
+//   paper as printed (Hagen-Poiseuille in a circular tube of the window's area over the whole
+//   centre-to-centre length). Why this D*: it reproduces the paper's own throat correlation (Eq. 12,
+//   D_throat = (1.07 eps^1.86 + 0.192) d) for its regular-tetrahedron pore unit within 1-3 % over
+//   eps = 0.33-0.77 (docs/pnm.md, 'Throat laws'), and L = 2 x inradius its Eq. 13 within 1-2 %.
 // - "chareyre_hydraulic_radius": Chareyre et al. 2012 (Transp. Porous Media 94:595; YADE
 //   FlowBoundingSphere.ipp), g = alpha A_f R_h^2 / (mu L) with alpha = 1/2, R_h = V/S of the throat
 //   region; D* = 4 R_h. As in YADE, the conductances are then clamped to [1e-4, 1e2] x a global
-//   estimate (here the median), a numerical safeguard for near-zero R_h (co-spherical cells).
+//   estimate (here the median), a numerical safeguard for near-zero R_h (co-spherical cells). C_s
+//   does not apply.
+//
+// Inertial laws (b in dP = q / g + b q^2; used only with PnmOptions::inertial):
+// - "paper_eq5": the paper's Eq. 5 as printed, rho L U^2 / (2 D*) at every window:
+//   b = rho L / (2 D* A_f^2). Its L/D* ~ 1.4 makes every facet, also one inside a pore body, cost a
+//   velocity head or so (issue 11: the quick bed's inertial coefficient 1.9 x Ergun's).
+// - "constriction": a loss only where the window is narrower than the pores it joins: sudden
+//   contraction plus Borda-Carnot expansion, dP = K rho U^2 / 2 with
+//   K = 0.42 (1 - sigma) + (1 - sigma)^2, sigma = A_f / A_p, A_p the cross-section of the smaller
+//   of the two pores (pi D_p^2 / 4, D_p the diameter of the sphere of the pore's void volume);
+//   K = 0 for sigma >= 1. b = K rho / (2 A_f^2). Source: White, Fluid Mechanics (4th ed. 1999,
+//   section 6.9, Eq. 6.80 and Fig. 6.22): K_SC ~ 0.42 (1 - d^2/D^2), K_SE = (1 - d^2/D^2)^2. A
+//   model choice of this project, not a published pore-network law.
 #pragma once
 
 #include "dempnm/PoreGeometry.hpp"
@@ -30,7 +47,12 @@ struct ThroatLaw {
   double inertialDiameter = 0.0; // D*, m
 };
 
-using ConductanceFunction = ThroatLaw (*)(const ThroatGeometry& throat, double viscosity);
+struct LawParameters {
+  double viscosity = 0.0;   // Pa s
+  double shapeFactor = 1.0; // C_s of thompson_fogler
+};
+
+using ConductanceFunction = ThroatLaw (*)(const ThroatGeometry& throat, const LawParameters& p);
 
 struct ConductanceLaw {
   const char* name;
@@ -43,8 +65,23 @@ struct ConductanceLaw {
 const ConductanceLaw& conductanceLaw(const std::string& name);
 const std::vector<ConductanceLaw>& conductanceLaws();
 
-// g and D* for every throat with the named law (clamps applied).
-std::vector<ThroatLaw> throatLaws(const NetworkGeometry& geometry, const ConductanceLaw& law,
-                                  double viscosity);
+// g and D* for every throat (or merged window, PoreMerge.hpp) with the named law (clamps applied).
+std::vector<ThroatLaw> throatLaws(const std::vector<ThroatGeometry>& throats, const ConductanceLaw& law,
+                                  const LawParameters& parameters);
+
+// b (Pa s^2 / m^6) of one window: its geometry, its viscous law, the void volumes of the two pores
+// it joins (m^3) and the fluid density (kg/m^3).
+using InertialFunction = double (*)(const ThroatGeometry& window, const ThroatLaw& law, double voidA,
+                                    double voidB, double density);
+
+struct InertialLaw {
+  const char* name;
+  InertialFunction function;
+  const char* citation;
+};
+
+const InertialLaw& inertialLaw(const std::string& name);
+const std::vector<InertialLaw>& inertialLaws();
+std::vector<std::string> inertialLawNames();
 
 } // namespace dempnm

@@ -31,6 +31,10 @@ inline double throatTangent(double dp, double invG, double b) {
   return 1.0 / std::sqrt(invG * invG + 4.0 * b * std::abs(dp));
 }
 
+PoreMergeOptions mergeOptions(const PnmOptions& o) {
+  return {.mode = o.poreMerge, .tolerance = o.mergeTolerance, .overlap = o.mergeOverlap};
+}
+
 } // namespace
 
 FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptions& options)
@@ -45,6 +49,11 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   if (!(options.minThroatLengthFactor > 0.0))
     throw std::invalid_argument("pnm: minThroatLengthFactor must be > 0");
   law_ = &conductanceLaw(options.conductance);
+  inertialLaw_ = &inertialLaw(options.inertialLaw);
+  if (options.walls != "slip" && options.walls != "no-slip")
+    throw std::invalid_argument("pnm: walls must be \"slip\" or \"no-slip\", got \"" + options.walls + "\"");
+  if (!(options.shapeFactor > 0.0))
+    throw std::invalid_argument("pnm: the throat shape factor must be > 0");
 
   dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   tess_ = tessellate(problem.packing, faceKinds(problem.packing.periodic, problem.axis),
@@ -57,8 +66,11 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   crossSection_ = problem.packing.box.volume() / axisLength_;
   const double meanR = std::accumulate(problem.packing.radius.begin(), problem.packing.radius.end(), 0.0) /
                        static_cast<double>(problem.packing.size());
-  geom_ = computeGeometry(tess_, problem.packing.box, meanR, options.minThroatLengthFactor);
+  geom_ = computeGeometry(tess_, problem.packing.box, meanR, options.minThroatLengthFactor,
+                          options.walls == "slip");
   solidVolume_ = solidVolume(problem.packing, tess_);
+  merged_ = mergePores(tess_, geom_, problem.packing.box, mergeOptions(options),
+                       options.minThroatLengthFactor * meanR);
   refreshLaws();
   addSeconds("geometry", stopwatch.wallSeconds());
 
@@ -78,11 +90,20 @@ void FlowNetwork::addSeconds(const std::string& name, double s) {
 }
 
 void FlowNetwork::refreshLaws() {
-  laws_ = throatLaws(geom_, *law_, problem_.viscosity);
+  laws_ = throatLaws(merged_.windowGeometry, *law_, {problem_.viscosity, options_.shapeFactor});
 }
 
 double FlowNetwork::jumpSign(std::size_t t) const {
   return problem_.packing.periodic[problem_.axis] ? tess_.throats[t].shift[problem_.axis] : 0.0;
+}
+
+double FlowNetwork::windowJump(std::size_t w) const {
+  return problem_.packing.periodic[problem_.axis] ? merged_.windows[w].shift[problem_.axis] : 0.0;
+}
+
+double FlowNetwork::windowDrop(std::size_t w) const {
+  const Window& win = merged_.windows[w];
+  return poreP_[win.pore[0]] - poreP_[win.pore[1]] + windowJump(w) * pressureDrop_;
 }
 
 double FlowNetwork::throatDrop(std::size_t t) const {
@@ -90,27 +111,30 @@ double FlowNetwork::throatDrop(std::size_t t) const {
   return pressure_[th.pore[0]] - pressure_[th.pore[1]] + jumpSign(t) * pressureDrop_;
 }
 
+// Roles, unknowns and the matrix pattern of the merged pores (PoreMerge.hpp); `np` below counts
+// merged pores and the loops run over windows.
 void FlowNetwork::classifyAndPattern() {
-  const std::size_t np = tess_.pores.size();
+  const std::size_t np = static_cast<std::size_t>(merged_.poreCount);
   role_.assign(np, PoreRole::Free);
-  for (std::size_t i = 0; i < np; ++i)
-    for (int s : tess_.pores[i].site) {
+  for (std::size_t c = 0; c < tess_.pores.size(); ++c)
+    for (int s : tess_.pores[c].site) {
       const int f = tess_.sites[s].face;
       if (f < 0)
         continue;
+      const int i = merged_.poreOf[c];
       if (tess_.faceKind[f] == FaceKind::Inlet)
         role_[i] = PoreRole::Inlet;
       if (tess_.faceKind[f] == FaceKind::Outlet)
         role_[i] = PoreRole::Outlet;
     }
-  // Components over open throats.
+  // Components over open windows.
   std::vector<int> parent(np);
   std::iota(parent.begin(), parent.end(), 0);
-  for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
+  for (std::size_t t = 0; t < merged_.windows.size(); ++t) {
     if (!(laws_[t].conductance > 0.0))
       continue;
-    const int a = findRoot(parent, tess_.throats[t].pore[0]);
-    const int b = findRoot(parent, tess_.throats[t].pore[1]);
+    const int a = findRoot(parent, merged_.windows[t].pore[0]);
+    const int b = findRoot(parent, merged_.windows[t].pore[1]);
     if (a != b)
       parent[a] = b;
   }
@@ -153,14 +177,15 @@ void FlowNetwork::classifyAndPattern() {
       freeIndex_.push_back(static_cast<int>(i));
     }
   }
-  // Pattern: one pair per distinct couple of unknowns joined by at least one throat.
-  pairOf_.assign(tess_.throats.size(), -1);
+  // Pattern: one pair per distinct couple of unknowns joined by at least one window.
+  const std::size_t nw = merged_.windows.size();
+  pairOf_.assign(nw, -1);
   pairs_.clear();
   std::unordered_map<std::uint64_t, int> index;
-  index.reserve(tess_.throats.size());
-  for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
-    const int ua = unknown_[tess_.throats[t].pore[0]];
-    const int ub = unknown_[tess_.throats[t].pore[1]];
+  index.reserve(nw);
+  for (std::size_t t = 0; t < nw; ++t) {
+    const int ua = unknown_[merged_.windows[t].pore[0]];
+    const int ub = unknown_[merged_.windows[t].pore[1]];
     if (ua < 0 || ub < 0 || ua == ub)
       continue;
     const std::uint64_t key = (static_cast<std::uint64_t>(std::min(ua, ub)) << 32) | std::max(ua, ub);
@@ -169,37 +194,53 @@ void FlowNetwork::classifyAndPattern() {
       pairs_.emplace_back(ua, ub);
     pairOf_[t] = it->second;
   }
-  // Elimination order from the pore positions (mean of the pore's particle sites; wall sites
-  // sit far away): geometric nested dissection, NestedDissection.hpp.
+  // Elimination order from the pore positions (mean of the particle sites of the pore's cells;
+  // wall sites sit far away): geometric nested dissection, NestedDissection.hpp.
+  std::vector<Vec3> sum(np);
+  std::vector<int> count(np, 0);
+  for (std::size_t c = 0; c < tess_.pores.size(); ++c)
+    for (int s : tess_.pores[c].site)
+      if (tess_.sites[s].particle >= 0) {
+        sum[merged_.poreOf[c]] += tess_.sites[s].position;
+        ++count[merged_.poreOf[c]];
+      }
   std::vector<std::array<double, 3>> position(freeIndex_.size());
   for (std::size_t u = 0; u < freeIndex_.size(); ++u) {
-    Vec3 sum;
-    int count = 0;
-    for (int s : tess_.pores[freeIndex_[u]].site)
-      if (tess_.sites[s].particle >= 0) {
-        sum += tess_.sites[s].position;
-        ++count;
-      }
-    if (count > 0)
-      sum = sum / static_cast<double>(count);
-    position[u] = {sum.x, sum.y, sum.z};
+    const int i = freeIndex_[u];
+    const Vec3 c = count[i] > 0 ? sum[i] / static_cast<double>(count[i]) : sum[i];
+    position[u] = {c.x, c.y, c.z};
   }
   solver_.setPattern(static_cast<int>(freeIndex_.size()), pairs_, position);
-  pressure_.assign(np, 0.0);
+  poreP_.assign(np, 0.0);
+  windowQ_.assign(nw, 0.0);
+  pressure_.assign(tess_.pores.size(), 0.0);
   flux_.assign(tess_.throats.size(), 0.0);
+}
+
+void FlowNetwork::expandToCells() {
+  const bool periodicAxis = problem_.packing.periodic[problem_.axis];
+  for (std::size_t c = 0; c < tess_.pores.size(); ++c)
+    pressure_[c] =
+        poreP_[merged_.poreOf[c]] + (periodicAxis ? merged_.offset[c][problem_.axis] * pressureDrop_ : 0.0);
+  for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
+    const int w = merged_.windowOf[t];
+    const double af = merged_.windowGeometry[w < 0 ? 0 : w].fluidArea;
+    flux_[t] =
+        w < 0 || !(af > 0.0) ? 0.0 : merged_.windowSign[t] * windowQ_[w] * geom_.throats[t].fluidArea / af;
+  }
 }
 
 void FlowNetwork::factorizeViscous() {
   std::vector<double> w(pairs_.size(), 0.0), diag(freeIndex_.size(), 0.0);
-  for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
+  for (std::size_t t = 0; t < merged_.windows.size(); ++t) {
     const double g = laws_[t].conductance;
     if (pairOf_[t] >= 0) {
       w[pairOf_[t]] += g;
       continue;
     }
-    // A throat from an unknown to a fixed pressure adds to the diagonal.
-    const int ua = unknown_[tess_.throats[t].pore[0]];
-    const int ub = unknown_[tess_.throats[t].pore[1]];
+    // A window from an unknown to a fixed pressure adds to the diagonal.
+    const int ua = unknown_[merged_.windows[t].pore[0]];
+    const int ub = unknown_[merged_.windows[t].pore[1]];
     if (ua >= 0 && ub < 0)
       diag[ua] += g;
     if (ub >= 0 && ua < 0)
@@ -218,8 +259,11 @@ void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
     if (s.particle >= 0)
       s.position += centres[s.particle] - problem_.packing.centre[s.particle];
   problem_.packing.centre.assign(centres.begin(), centres.end());
-  geom_ = computeGeometry(tess_, problem_.packing.box, geom_.meanRadius, options_.minThroatLengthFactor);
+  geom_ = computeGeometry(tess_, problem_.packing.box, geom_.meanRadius, options_.minThroatLengthFactor,
+                          options_.walls == "slip");
   solidVolume_ = solidVolume(problem_.packing, tess_);
+  updateWindowGeometry(merged_, geom_, problem_.packing.box,
+                       options_.minThroatLengthFactor * geom_.meanRadius);
   refreshLaws();
   addSeconds("geometry", stopwatch.wallSeconds());
   stopwatch.restart();
@@ -234,56 +278,64 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
     throw std::invalid_argument("pnm: poreVolumeRate needs one value per pore");
   const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   pressureDrop_ = pressureDrop;
-  const std::size_t np = tess_.pores.size(), nt = tess_.throats.size(), nu = freeIndex_.size();
+  // Unknowns are merged pores, fluxes are per window (PoreMerge.hpp); the cells' dV/dt add up.
+  const std::size_t np = merged_.poreCount, nt = merged_.windows.size(), nu = freeIndex_.size();
+  std::vector<double> mergedRate;
+  if (!poreVolumeRate.empty()) {
+    mergedRate.assign(np, 0.0);
+    for (std::size_t c = 0; c < poreVolumeRate.size(); ++c)
+      mergedRate[merged_.poreOf[c]] += poreVolumeRate[c];
+  }
   for (std::size_t i = 0; i < np; ++i)
-    pressure_[i] = role_[i] == PoreRole::Inlet ? pressureDrop : 0.0;
+    poreP_[i] = role_[i] == PoreRole::Inlet ? pressureDrop : 0.0;
 
   // Viscous solve: sum_j g (p_i - p_j) = -dV_i/dt - sum_j g s_ij dP (+ g p_j for fixed j).
   std::vector<double> rhs(nu, 0.0), x;
   for (std::size_t u = 0; u < nu; ++u)
-    rhs[u] = poreVolumeRate.empty() ? 0.0 : -poreVolumeRate[freeIndex_[u]];
+    rhs[u] = mergedRate.empty() ? 0.0 : -mergedRate[freeIndex_[u]];
   for (std::size_t t = 0; t < nt; ++t) {
-    const Throat& th = tess_.throats[t];
+    const Window& th = merged_.windows[t];
     const int ua = unknown_[th.pore[0]], ub = unknown_[th.pore[1]];
     if (ua == ub)
       continue;
     const double g = laws_[t].conductance;
-    const double jump = g * jumpSign(t) * pressureDrop;
+    const double jump = g * windowJump(t) * pressureDrop;
     if (ua >= 0)
-      rhs[ua] += (ub < 0 ? g * pressure_[th.pore[1]] : 0.0) - jump;
+      rhs[ua] += (ub < 0 ? g * poreP_[th.pore[1]] : 0.0) - jump;
     if (ub >= 0)
-      rhs[ub] += (ua < 0 ? g * pressure_[th.pore[0]] : 0.0) + jump;
+      rhs[ub] += (ua < 0 ? g * poreP_[th.pore[0]] : 0.0) + jump;
   }
   if (!viscousFactorized_)
     factorizeViscous();
   solver_.solve(rhs, x);
   for (std::size_t u = 0; u < nu; ++u)
-    pressure_[freeIndex_[u]] = x[u];
+    poreP_[freeIndex_[u]] = x[u];
 
   // Fluxes, residual and flow rate for the current pressures.
   std::vector<double> invG(nt), bq(nt, 0.0), residual(nu);
   for (std::size_t t = 0; t < nt; ++t) {
     invG[t] = laws_[t].conductance > 0.0 ? 1.0 / laws_[t].conductance : INFINITY;
-    if (options_.inertial && laws_[t].inertialDiameter > 0.0 && geom_.throats[t].fluidArea > 0.0) {
-      const double af = geom_.throats[t].fluidArea;
-      bq[t] = problem_.density * geom_.throats[t].length / (2.0 * laws_[t].inertialDiameter * af * af);
+    if (options_.inertial) {
+      const Window& win = merged_.windows[t];
+      bq[t] = inertialLaw_->function(merged_.windowGeometry[t], laws_[t], merged_.voidVolume[win.pore[0]],
+                                     merged_.voidVolume[win.pore[1]], problem_.density);
     }
   }
   const bool periodicAxis = problem_.packing.periodic[problem_.axis];
   auto evaluate = [&]() {
     std::fill(residual.begin(), residual.end(), 0.0);
     for (std::size_t u = 0; u < nu; ++u)
-      residual[u] = poreVolumeRate.empty() ? 0.0 : poreVolumeRate[freeIndex_[u]];
+      residual[u] = mergedRate.empty() ? 0.0 : mergedRate[freeIndex_[u]];
     double qIn = 0.0, qOut = 0.0;
     for (std::size_t t = 0; t < nt; ++t) {
-      const Throat& th = tess_.throats[t];
+      const Window& th = merged_.windows[t];
       const bool sealed = std::isinf(invG[t]) || role_[th.pore[0]] == PoreRole::Isolated ||
                           role_[th.pore[1]] == PoreRole::Isolated;
       // Viscous throats (b = 0): q = g dP, the b -> 0 limit of fluxForDrop without its sqrt.
       const double q = sealed       ? 0.0
-                       : bq[t] == 0 ? laws_[t].conductance * throatDrop(t)
-                                    : fluxForDrop(throatDrop(t), invG[t], bq[t]);
-      flux_[t] = q;
+                       : bq[t] == 0 ? laws_[t].conductance * windowDrop(t)
+                                    : fluxForDrop(windowDrop(t), invG[t], bq[t]);
+      windowQ_[t] = q;
       const int ua = unknown_[th.pore[0]], ub = unknown_[th.pore[1]];
       if (th.pore[0] != th.pore[1]) {
         if (ua >= 0)
@@ -292,7 +344,7 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
           residual[ub] -= q;
       }
       if (periodicAxis) {
-        qIn += q * jumpSign(t);
+        qIn += q * windowJump(t);
         continue;
       }
       const PoreRole ra = role_[th.pore[0]], rb = role_[th.pore[1]];
@@ -324,9 +376,9 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
       for (std::size_t u = 0; u < nu; ++u)
         negR[u] = -residual[u];
       solver_.solve(negR, delta);
-      saved = pressure_;
+      saved = poreP_;
       for (std::size_t u = 0; u < nu; ++u)
-        pressure_[freeIndex_[u]] += delta[u];
+        poreP_[freeIndex_[u]] += delta[u];
       const double rnew = evaluate();
       ++chordIterations_;
       if (rnew < rmax / 3.0) {
@@ -336,7 +388,7 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
       if (rnew < rmax) {
         rmax = rnew;
       } else {
-        pressure_ = saved;
+        poreP_ = saved;
         rmax = evaluate();
       }
       break;
@@ -352,8 +404,8 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
       for (std::size_t t = 0; t < nt; ++t) {
         if (std::isinf(invG[t]))
           continue;
-        const double gt = throatTangent(throatDrop(t), invG[t], bq[t]);
-        const Throat& th = tess_.throats[t];
+        const double gt = throatTangent(windowDrop(t), invG[t], bq[t]);
+        const Window& th = merged_.windows[t];
         const int ua = unknown_[th.pore[0]], ub = unknown_[th.pore[1]];
         if (pairOf_[t] >= 0)
           w[pairOf_[t]] += gt;
@@ -368,11 +420,11 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
       for (std::size_t u = 0; u < nu; ++u)
         negR[u] = -residual[u];
       solver_.solve(negR, delta);
-      saved = pressure_;
+      saved = poreP_;
       double step = 1.0, rnew = rmax;
       for (int ls = 0; ls < 30; ++ls) {
         for (std::size_t u = 0; u < nu; ++u)
-          pressure_[freeIndex_[u]] = saved[freeIndex_[u]] + step * delta[u];
+          poreP_[freeIndex_[u]] = saved[freeIndex_[u]] + step * delta[u];
         rnew = evaluate();
         if (rnew < rmax || ls == 29)
           break;
@@ -395,12 +447,12 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
   if (isolatedPores_ > 0) {
     std::unordered_map<int, std::pair<double, int>> acc;
     for (std::size_t t = 0; t < nt; ++t) {
-      const Throat& th = tess_.throats[t];
+      const Window& th = merged_.windows[t];
       for (int side = 0; side < 2; ++side) {
         const int a = th.pore[side], b = th.pore[1 - side];
         if (role_[a] == PoreRole::Isolated && role_[b] != PoreRole::Isolated) {
           auto& e = acc[isolatedComponent_[a]];
-          e.first += pressure_[b];
+          e.first += poreP_[b];
           ++e.second;
         }
       }
@@ -408,9 +460,10 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
     for (std::size_t i = 0; i < np; ++i)
       if (role_[i] == PoreRole::Isolated) {
         auto it = acc.find(isolatedComponent_[i]);
-        pressure_[i] = it != acc.end() ? it->second.first / it->second.second : 0.0;
+        poreP_[i] = it != acc.end() ? it->second.first / it->second.second : 0.0;
       }
   }
+  expandToCells();
   addSeconds("solve", stopwatch.wallSeconds());
 }
 
@@ -494,6 +547,11 @@ dem::PermeabilityResult FlowNetwork::result() const {
   r.diagnostics = {
       {"pores", static_cast<double>(tess_.pores.size())},
       {"throats", static_cast<double>(tess_.throats.size())},
+      {"merged_pores", static_cast<double>(merged_.poreCount)},
+      {"windows", static_cast<double>(merged_.windows.size())},
+      {"merged_cells", static_cast<double>(merged_.mergedCells)},
+      {"merged_facets", static_cast<double>(merged_.mergedFacets)},
+      {"internal_facets", static_cast<double>(merged_.internalFacets)},
       {"free_pores", static_cast<double>(freeIndex_.size())},
       {"ghost_sites", static_cast<double>(tess_.ghostSites)},
       {"hidden_particles", static_cast<double>(tess_.hiddenParticles)},

@@ -10,7 +10,9 @@
 // backtracking, tangent conductance dq/ddP = 1 / sqrt(1/g^2 + 4 b |dP|)). computeForces() then
 // distributes the throat forces (paper Eqs. 6-7) to the particles and walls.
 // updatePositions() moves the particles keeping the topology: geometry, conductances and a numeric
-// refactorisation only.
+// refactorisation only. The solve runs on merged pores and windows (PoreMerge.hpp): cells with one
+// power centre are one pore, the facets between two such pores one window; porePressure() and
+// throatFlux() are given back per cell and facet.
 //
 // Ownership: copies what it needs from the problem; holds the CHOLMOD state (not copyable).
 #pragma once
@@ -19,6 +21,7 @@
 #include "dempnm/Conductance.hpp"
 #include "dempnm/Permeability.hpp"
 #include "dempnm/PoreGeometry.hpp"
+#include "dempnm/PoreMerge.hpp"
 #include "dempnm/PressureSolver.hpp"
 #include "dempnm/Tessellation.hpp"
 
@@ -52,8 +55,10 @@ public:
   double forceBalanceRelativeError() const; // |sum F - dP A e_axis| / (dP A)
   const std::vector<dem::Vec3>& particleForces() const { return particleForce_; }
   const std::array<dem::Vec3, 6>& wallForces() const { return wallForce_; }
-  const std::vector<double>& porePressure() const { return pressure_; }
-  const std::vector<double>& throatFlux() const { return flux_; } // pore[0] -> pore[1], m^3/s
+  const std::vector<double>& porePressure() const { return pressure_; } // per cell
+  // Per facet, pore[0] -> pore[1], m^3/s: its window's flux shared by fluid area.
+  const std::vector<double>& throatFlux() const { return flux_; }
+  const MergedNetwork& merged() const { return merged_; }
 
   const Tessellation& tessellation() const { return tess_; }
   const NetworkGeometry& geometry() const { return geom_; }
@@ -74,13 +79,18 @@ private:
   void factorizeViscous();
   double throatDrop(std::size_t t) const; // p_a - p_b' including the periodic jump
   double jumpSign(std::size_t t) const;   // shift along the flow axis if it is periodic
+  double windowDrop(std::size_t w) const; // the same for a window of merged pores
+  double windowJump(std::size_t w) const;
+  void expandToCells(); // merged-pore pressures and window fluxes -> cells and facets
   void addSeconds(const std::string& name, double s);
 
   dem::PermeabilityProblem problem_;
   PnmOptions options_;
   Tessellation tess_;
   NetworkGeometry geom_;
+  MergedNetwork merged_; // laws_, role_, unknown_, pairOf_ and poreP_ are per merged pore / window
   const ConductanceLaw* law_ = nullptr;
+  const InertialLaw* inertialLaw_ = nullptr;
   std::vector<ThroatLaw> laws_;
   std::vector<PoreRole> role_;
   std::vector<int> unknown_;   // pore -> unknown index or -1
@@ -96,7 +106,8 @@ private:
   double pressureDrop_ = 0.0, flowRate_ = 0.0, flowRateOut_ = 0.0, massResidual_ = 0.0;
   int newtonIterations_ = 0;
   int chordIterations_ = 0;
-  std::vector<double> pressure_, flux_;
+  std::vector<double> poreP_, windowQ_; // merged pores, windows
+  std::vector<double> pressure_, flux_; // cells, facets
   std::vector<dem::Vec3> particleForce_;
   std::array<dem::Vec3, 6> wallForce_{};
   dem::Vec3 lostForce_;

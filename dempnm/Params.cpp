@@ -1,6 +1,9 @@
 // dempnm/Params: see Params.hpp.
 #include "dempnm/Params.hpp"
 
+#include "dempnm/Conductance.hpp"
+#include "dempnm/PoreMerge.hpp"
+
 namespace dempnm {
 
 using dem::field;
@@ -13,10 +16,45 @@ const dem::ParamTable<PnmOptions>& networkParams() {
        .choices = conductanceLawNames(),
        .doc = "throat conductance law (dempnm/Conductance.hpp)",
        .citation = "paper Eq. 5; Chareyre et al. 2012"},
+      {.key = "pore_merge",
+       .field = field<&PnmOptions::poreMerge>(),
+       .choices = poreMergeModes(),
+       .doc = "merge cells into pores: none (YADE), coincident power centres, or inscribed-sphere overlap "
+              "(dempnm/PoreMerge.hpp)",
+       .citation = "issue 11; Al-Raoush, Thompson & Willson 2003 (inscribed_overlap)"},
+      {.key = "merge_tolerance",
+       .field = field<&PnmOptions::mergeTolerance>(),
+       .range = ParamRange::positive(),
+       .unit = "radius",
+       .doc = "power centres closer than this x the mean radius coincide (pore_merge)"},
+      {.key = "merge_overlap",
+       .field = field<&PnmOptions::mergeOverlap>(),
+       .range = ParamRange::positive(),
+       .unit = "-",
+       .doc = "inscribed_overlap: merge when |c_a - c_b| < merge_overlap (r_a + r_b)",
+       .citation = "Al-Raoush, Thompson & Willson 2003, Soil Sci. Soc. Am. J. 67:1687"},
       {.key = "inertial",
        .field = field<&PnmOptions::inertial>(),
        .doc = "add the inertial throat term rho L U^2 / (2 D*)",
        .citation = "paper Eq. 5"},
+      {.key = "inertial_law",
+       .field = field<&PnmOptions::inertialLaw>(),
+       .choices = inertialLawNames(),
+       .doc = "inertial throat loss: paper_eq5 (rho L U^2 / (2 D*) at every window) or constriction "
+              "(contraction + expansion only where the window is narrower than its pores)",
+       .citation = "paper Eq. 5; White, Fluid Mechanics, section 6.9"},
+      {.key = "walls",
+       .field = field<&PnmOptions::walls>(),
+       .choices = {"no-slip", "slip"},
+       .doc = "wall condition of the hydraulic radius: no-slip (wall face is solid surface) or slip (YADE "
+              "FlowEngine's default slipBoundary)",
+       .citation = "Chareyre et al. 2012; YADE FlowBoundingSphere computeHydraulicRadius"},
+      {.key = "shape_factor",
+       .field = field<&PnmOptions::shapeFactor>(),
+       .range = ParamRange::positive(),
+       .unit = "-",
+       .doc = "thompson_fogler shape factor C_s: g = A_f D*^2 / (32 C_s mu L); 1 = the paper as printed",
+       .citation = "paper Eq. 5 (D* 'carries a shape factor', value not given)"},
       {.key = "nonlinear_tolerance",
        .field = field<&PnmOptions::nonlinearTolerance>(),
        .range = ParamRange::positive(),

@@ -25,8 +25,23 @@ struct PnmOptions {
   // diameter, L distance between power centres, see dempnm/Conductance.hpp) or
   // "chareyre_hydraulic_radius" (Chareyre et al. 2012, alpha = 1/2).
   std::string conductance = "thompson_fogler";
-  // Inertial throat term rho L U^2 / (2 D*) of the paper's Eq. 5 (needs PermeabilityProblem::density).
+  // Pore merge (dempnm/PoreMerge.hpp): "none" (every cell a pore, as YADE's FlowEngine),
+  // "coincident" (cells with one power centre, within mergeTolerance x mean radius, are one pore)
+  // or "inscribed_overlap" (also cells whose inscribed spheres overlap by mergeOverlap).
+  std::string poreMerge = "coincident";
+  double mergeTolerance = 1e-6;
+  double mergeOverlap = 1.0;
+  // Wall condition of the hydraulic radius on non-periodic, non-inlet/outlet box faces: "no-slip"
+  // (the wall face is solid surface) or "slip" (as YADE FlowEngine's default slipBoundary: not
+  // solid surface, plus YADE's symmetry factor; PoreGeometry.hpp). Only R_h (the Chareyre law) uses it.
+  std::string walls = "no-slip";
+  // Shape factor C_s of thompson_fogler: g = A_f D*^2 / (32 C_s mu L); 1 = the paper as printed.
+  double shapeFactor = 1.0;
+  // Inertial throat term (needs PermeabilityProblem::density), and its law by registered name:
+  // "paper_eq5" (rho L U^2 / (2 D*) at every window, the paper as printed) or "constriction"
+  // (contraction + expansion loss only at windows narrower than their pores). Conductance.hpp.
   bool inertial = false;
+  std::string inertialLaw = "paper_eq5";
   // Pressure drop imposed over the box length along the flow axis, Pa. In the viscous limit the
   // permeability does not depend on it; with the inertial term it sets the Reynolds number.
   double pressureDrop = 1.0;

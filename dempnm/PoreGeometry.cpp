@@ -37,7 +37,7 @@ Vec3 periodShift(const std::array<int, 3>& shift, const Vec3& size) {
 } // namespace
 
 NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, double meanRadius,
-                                double minThroatLengthFactor) {
+                                double minThroatLengthFactor, bool slipWalls) {
   NetworkGeometry g;
   g.meanRadius = meanRadius;
   const Vec3 size = box.size();
@@ -206,7 +206,8 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
       const kernels::ClippedTet ct = kernels::clipTetrahedron(pyr, planes.data(), np);
       double v = ct.volume;
       for (int m = 0; m < np; ++m)
-        sSolid += ct.capArea[m];
+        if (!slipWalls || t.faceKind[planes[m].id] != FaceKind::Wall)
+          sSolid += ct.capArea[m];
       for (int k = 0; k < 3; ++k) {
         if (s[k]->particle < 0)
           continue;
@@ -217,7 +218,11 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
       }
       vVoid += std::max(v, 0.0);
     }
-    tg.hydraulicRadius = sSolid > 0.0 ? vVoid / sSolid : 0.0;
+    tg.pyramidVoid = vVoid;
+    tg.pyramidSolid = sSolid;
+    if (slipWalls && np > 0)
+      tg.radiusFactor = np == 1 ? std::pow(2.0, -0.25) : std::pow(4.0, -0.25);
+    tg.hydraulicRadius = sSolid > 0.0 ? tg.radiusFactor * vVoid / sSolid : 0.0;
   }
   g.degenerateCentres = degenerate;
   g.clampedPores = clampedPores;

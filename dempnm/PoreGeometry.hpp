@@ -14,7 +14,8 @@
 // - Throat length L: distance between the two pore centres, floored at
 //   PnmOptions::minThroatLengthFactor x mean radius.
 // - Hydraulic radius R_h (Chareyre): void volume / solid surface of the two pyramids joining the
-//   facet to the two pore centres (solid surface = r^2 Omega per sphere, the cap area per wall).
+//   facet to the two pore centres (solid surface = r^2 Omega per sphere, the cap area per no-slip
+//   wall; slip walls: see computeGeometry).
 // Spheres whose cross-section reaches past a facet edge, or spheres cut by a wall, are not
 // corrected; the clamps (A_f >= 0, void >= 0) keep every quantity finite and are counted.
 #pragma once
@@ -46,6 +47,9 @@ struct ThroatGeometry {
   double wettedPerimeter = 0.0; // P_f, m
   double length = 0.0;          // L, m
   double hydraulicRadius = 0.0; // R_h, m
+  double pyramidVoid = 0.0;     // void volume of the two pyramids behind R_h, m^3
+  double pyramidSolid = 0.0;    // their solid surface, m^2 (R_h = radiusFactor pyramidVoid / pyramidSolid)
+  double radiusFactor = 1.0;    // YADE's slip-wall symmetry factor (computeGeometry)
   // Per facet site: share of the solid cross-section (pressure part of the force) and of the wetted
   // perimeter (viscous part), each summing to 1 over the three sites (or 0 if there is none).
   std::array<double, 3> solidShare{0.0, 0.0, 0.0};
@@ -62,8 +66,13 @@ struct NetworkGeometry {
   int degenerateCentres = 0; // power centre undefined; the centroid is used
 };
 
+// slipWalls: the wall condition of the hydraulic radius (PnmOptions::walls), as YADE's FlowEngine
+// (slipBoundary, Chareyre et al. 2012): with slip walls a wall's face is not solid surface of R_h,
+// and R_h of a facet with one (two) box-face spheres is multiplied by 2^-1/4 (4^-1/4), YADE's
+// symmetry factors (FlowBoundingSphere.ipp, computeHydraulicRadius). No-slip counts the wall face
+// as solid surface and applies no factor.
 NetworkGeometry computeGeometry(const Tessellation& tess, const dem::Box& box, double meanRadius,
-                                double minThroatLengthFactor);
+                                double minThroatLengthFactor, bool slipWalls = false);
 
 // Solid volume of the packing inside the box: spheres less their caps beyond wall faces, less the
 // lens of each overlapping pair joined by a tessellation edge (exact for pairwise overlaps).

@@ -1,6 +1,7 @@
 // PermeabilityCommand: `porebench permeability --packing FILE.csv --box x0,y0,z0,x1,y1,z1
 // [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--set KEY=VALUE ...] [--json FILE]` (design.md);
-// --resolution, --conductance, --boundary and --collision stand for the keys of those names.
+// --resolution, --conductance, --walls, --pore-merge, --inertial-law, --boundary and --collision
+// stand for the keys of those names (pore_merge, inertial_law with underscores).
 // Reads the packing (dem/PackingIo), poses dem::PermeabilityProblem and hands it with the settings
 // to the model's row of the registry (harness/models/FluidModels.hpp), which reads them with the
 // model's permeability rows; prints and writes the result JSON.

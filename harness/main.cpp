@@ -91,6 +91,11 @@ int main(int argc, char** argv) {
                                             "LBM: " + keyHelp("lbm", "resolution"));
   permCmd->add_option_function<std::string>("--conductance", setting("conductance"),
                                             "PNM: " + keyHelp("pnm", "conductance"));
+  permCmd->add_option_function<std::string>("--walls", setting("walls"), "PNM: " + keyHelp("pnm", "walls"));
+  permCmd->add_option_function<std::string>("--pore-merge", setting("pore_merge"),
+                                            "PNM: " + keyHelp("pnm", "pore_merge"));
+  permCmd->add_option_function<std::string>("--inertial-law", setting("inertial_law"),
+                                            "PNM: " + keyHelp("pnm", "inertial_law"));
   permCmd->add_option_function<std::string>("--boundary", setting("boundary"),
                                             "LBM: " + keyHelp("lbm", "boundary"));
   permCmd->add_option_function<std::string>("--collision", setting("collision"),

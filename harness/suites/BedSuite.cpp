@@ -30,6 +30,7 @@
 #include "harness/Plot.hpp"
 #include "harness/Suite.hpp"
 #include "harness/models/FluidModels.hpp"
+#include "harness/suites/BedReferences.hpp"
 #include "harness/suites/Suites.hpp"
 #include "reference/ergun/ergun.hpp"
 #include "reference/kozeny_carman/kozeny_carman.hpp"
@@ -71,22 +72,7 @@ BedParameters parametersFor(bool quick) {
   return p;
 }
 
-// Volume of a sphere (centre z0, radius r) between the planes z = a and z = b.
-double sphereSlabVolume(double z0, double r, double a, double b) {
-  const double lo = std::max(a, z0 - r), hi = std::min(b, z0 + r);
-  if (hi <= lo)
-    return 0.0;
-  auto primitive = [&](double z) { return r * r * (z - z0) - std::pow(z - z0, 3) / 3.0; };
-  return M_PI * (primitive(hi) - primitive(lo));
-}
-
-double slabPorosity(const dem::Packing& packing, double a, double b) {
-  double solid = 0.0;
-  for (std::size_t i = 0; i < packing.size(); ++i)
-    solid += sphereSlabVolume(packing.centre[i].z, packing.radius[i], a, b);
-  const dem::Vec3 s = packing.box.size();
-  return 1.0 - solid / (s.x * s.y * (b - a));
-}
+using bed::slabPorosity;
 
 std::string fmtNumber(double v, int precision = 4) {
   std::ostringstream o;
@@ -167,6 +153,17 @@ public:
 
     // Ergun's viscous term as a permeability: k/d^2 = eps^3 / (150 (1 - eps)^2).
     const double ergunViscousKOverD2 = std::pow(porosity, 3) / (150.0 * (1.0 - porosity) * (1.0 - porosity));
+
+    // Layer by layer (BedReferences.hpp): slabs one diameter thick, each at its own porosity.
+    const std::vector<bed::Slab> layers = bed::slabs(packing, d);
+    auto ergunLayersDp = [&](double u) { return bed::ergunDp(layers, u, d, p.viscosity, p.fluidDensity); };
+    auto beetstraLayersDp = [&](double u) {
+      return bed::beetstraDp(layers, u, d, p.viscosity, p.fluidDensity);
+    };
+    const double uErgunLayers = bed::velocityAt(ergunLayersDp, weightPerArea, uErgun);
+    const double uBeetstraLayers = bed::velocityAt(beetstraLayersDp, weightPerArea, uErgun);
+    const std::string ergunLayersSource =
+        "Ergun 1952 layer by layer, slabs of one diameter (reference/ergun)";
 
     // --- u_mf: the network solved at dP = W/A --------------------------------------------------------
     const std::string ergunSource = "Ergun 1952 at the bed's porosity (reference/ergun)";
@@ -252,6 +249,64 @@ public:
         out.cases.push_back(c);
       }
     }
+    {
+      CaseResult c;
+      c.name = "u_mf_references_layered";
+      c.method = "reference";
+      double lo = 1.0, hi = 0.0;
+      for (const bed::Slab& s : layers) {
+        lo = std::min(lo, s.porosity);
+        hi = std::max(hi, s.porosity);
+      }
+      c.params = {{"layers", static_cast<double>(layers.size())},
+                  {"layer_thickness_d", layers[0].thickness / d}};
+      c.metrics = {{"u_mf_ergun_layered_m_s", uErgunLayers},
+                   {"u_mf_beetstra_layered_m_s", uBeetstraLayers},
+                   {"u_mf_ergun_global_m_s", uErgun},
+                   {"u_mf_ergun_core_m_s", uErgunCore},
+                   {"eps_mf", porosity},
+                   {"eps_mf_core", corePorosity},
+                   {"layer_porosity_min", lo},
+                   {"layer_porosity_max", hi}};
+      c.reference = ReferenceValue{uErgunLayers, ergunLayersSource};
+      c.pass = std::nullopt;
+      out.cases.push_back(c);
+    }
+    // The registered inertial laws (dempnm/Conductance.hpp) against the layered references. Target of
+    // issue 11: the physically based law within 10 % of the layered Ergun (10 %: Ergun's +-25 % dP
+    // scatter gives ~15 % in u_mf, the issue asks for better since the reference is now the bed's own
+    // layers); the paper's Eq. 5 as printed is reported beside it, informational.
+    std::vector<std::pair<std::string, double>> umfByLaw;
+    for (const std::string law : {"paper_eq5", "constriction"}) {
+      Stopwatch clock;
+      dempnm::PnmOptions opts;
+      opts.inertial = true;
+      opts.inertialLaw = law;
+      opts.pressureDrop = weightPerArea;
+      const dem::PermeabilityResult r = fluidPermeability("pnm", problem, opts);
+      const double umf = r.flow_rate_m3_s / area;
+      umfByLaw.emplace_back(law, umf);
+      CaseResult c;
+      c.name = "u_mf_inertial_" + law + "_vs_ergun_layered";
+      c.method = "pnm";
+      c.params = {{"inertial_term", 1.0}, {"pressure_drop_pa", weightPerArea}};
+      c.metrics = {{"u_mf_m_s", umf},
+                   {"eps_mf", porosity},
+                   {"re_mf", p.fluidDensity * umf * d / p.viscosity},
+                   {"u_mf_ergun_layered_m_s", uErgunLayers},
+                   {"u_mf_beetstra_layered_m_s", uBeetstraLayers},
+                   {"rel_error", metrics::relativeError(umf, uErgunLayers)},
+                   {"rel_error_beetstra_layered", metrics::relativeError(umf, uBeetstraLayers)}};
+      c.reference = ReferenceValue{uErgunLayers, ergunLayersSource};
+      c.tolerance = 0.10;
+      if (law == "constriction")
+        c.pass = metrics::relativeError(umf, uErgunLayers) <= 0.10;
+      else
+        c.pass = std::nullopt;
+      c.effects = {"inertial_throat_term"};
+      recordCost(c, clock);
+      out.cases.push_back(c);
+    }
 
     // --- dP against U by flux control ----------------------------------------------------------------
     std::vector<double> velocity, dpInertial, dpViscous, dpErgun, dpErgunViscous, dpCarmanKozeny;
@@ -335,6 +390,49 @@ public:
       c.pass = maxErrViscous <= curveTolerance && maxLinearity <= 1e-5;
       out.cases.push_back(c);
     }
+    // The physically based inertial law along the same velocities, against the layered Ergun for
+    // particle Reynolds numbers 1-300 (issue 11 target: within 20 %, Ergun's scatter against data
+    // less the part the layered reference removes); the paper's Eq. 5 curve is measured on the same
+    // range for comparison.
+    std::vector<double> dpConstriction, dpErgunLayers;
+    double maxErrConstriction = 0.0, maxErrEq5Layered = 0.0;
+    {
+      Stopwatch clock;
+      const double umfC = umfByLaw.back().second;
+      const double forchBC = std::max(0.0, (weightPerArea - forchA * umfC) / (umfC * umfC));
+      bool converged = true;
+      for (std::size_t i = 0; i < velocity.size(); ++i) {
+        const double u = velocity[i];
+        dempnm::PnmOptions opts;
+        opts.inertial = true;
+        opts.inertialLaw = "constriction";
+        opts.pressureDrop = forchA * u + forchBC * u * u;
+        const dempnm::FluxControlResult fc = dempnm::solveForSuperficialVelocity(problem, u, opts, control);
+        converged = converged && fc.converged;
+        dpConstriction.push_back(fc.pressureDrop);
+        dpErgunLayers.push_back(ergunLayersDp(u));
+        const double re = p.fluidDensity * u * d / p.viscosity;
+        if (re >= 1.0 && re <= 300.0) {
+          maxErrConstriction =
+              std::max(maxErrConstriction, metrics::relativeError(fc.pressureDrop, dpErgunLayers[i]));
+          maxErrEq5Layered =
+              std::max(maxErrEq5Layered, metrics::relativeError(dpInertial[i], dpErgunLayers[i]));
+        }
+      }
+      CaseResult c;
+      c.name = "dp_curve_constriction_vs_ergun_layered";
+      c.method = "pnm";
+      c.params = {{"points", static_cast<double>(velocity.size())}, {"re_p_min", 1.0}, {"re_p_max", 300.0}};
+      c.metrics = {{"max_rel_error", maxErrConstriction},
+                   {"max_rel_error_paper_eq5", maxErrEq5Layered},
+                   {"dp_at_u_max_pa", dpConstriction.back()}};
+      c.reference = ReferenceValue{dpErgunLayers.back(), ergunLayersSource + ", at the largest U (Pa)"};
+      c.tolerance = 0.20;
+      c.pass = maxErrConstriction <= 0.20 && converged;
+      c.effects = {"inertial_throat_term"};
+      recordCost(c, clock);
+      out.cases.push_back(c);
+    }
     {
       CaseResult c;
       c.name = "paper_fig5_reference";
@@ -352,6 +450,8 @@ public:
     add("superficial_velocity", velocity, "m/s");
     add("dp_pnm_inertial", dpInertial, "Pa");
     add("dp_pnm_viscous", dpViscous, "Pa");
+    add("dp_pnm_constriction", dpConstriction, "Pa");
+    add("dp_ergun_layered", dpErgunLayers, "Pa");
     add("dp_ergun", dpErgun, "Pa");
     add("dp_ergun_viscous", dpErgunViscous, "Pa");
     add("dp_carman_kozeny", dpCarmanKozeny, "Pa");
@@ -365,7 +465,9 @@ public:
       spec.title = "Fixed bed: pressure drop against superficial velocity";
       spec.xLabel = "superficial velocity U (m/s)";
       spec.yLabel = "pressure drop (Pa)";
-      spec.series = {PlotSeries{"network, inertial throat term", velocity, dpInertial, {}, "linepoints"},
+      spec.series = {PlotSeries{"network, inertial paper_eq5", velocity, dpInertial, {}, "linepoints"},
+                     PlotSeries{"network, inertial constriction", velocity, dpConstriction, {}, "linepoints"},
+                     PlotSeries{"Ergun layer by layer", velocity, dpErgunLayers, {}, "line"},
                      PlotSeries{"network, viscous only", velocity, dpViscous, {}, "linepoints"},
                      PlotSeries{"Ergun", velocity, dpErgun, {}, "line"},
                      PlotSeries{"Ergun viscous term", velocity, dpErgunViscous, {}, "dashed"},
@@ -399,6 +501,11 @@ public:
        << "| Ergun at the bed's porosity | " << fmtNumber(uErgun) << " | " << fmtNumber(porosity) << " | |\n"
        << "| Ergun at the core porosity | " << fmtNumber(uErgunCore) << " | " << fmtNumber(corePorosity)
        << " | |\n"
+       << "| Ergun layer by layer (" << layers.size() << " slabs of 1 d) | " << fmtNumber(uErgunLayers)
+       << " | | |\n"
+       << "| Beetstra et al. 2007 layer by layer | " << fmtNumber(uBeetstraLayers) << " | | |\n"
+       << "| network, inertial law paper_eq5 | " << fmtNumber(umfByLaw[0].second) << " | | |\n"
+       << "| network, inertial law constriction | " << fmtNumber(umfByLaw[1].second) << " | | |\n"
        << "| Wen & Yu 1966 | " << fmtNumber(uWenYu) << " | (0.383-0.415 implied) | |\n"
        << "| the paper (other particles) | 1.36 | not given | |\n\n"
        << "u_mf is where dP equals the buoyant weight per area W/A = " << fmtNumber(weightPerArea)
@@ -414,7 +521,9 @@ public:
     md << "\nLargest deviation from Ergun: " << fmtNumber(maxErrInertial * 100, 3)
        << " % with the inertial term; the viscous network against Ergun's viscous term: "
        << fmtNumber(maxErrViscous * 100, 3) << " %. Tolerance " << curveTolerance * 100
-       << " % (Ergun's scatter against data).\n";
+       << " % (Ergun's scatter against data). Against Ergun layer by layer for Re_p 1-300: constriction law "
+       << fmtNumber(maxErrConstriction * 100, 3) << " %, paper_eq5 " << fmtNumber(maxErrEq5Layered * 100, 3)
+       << " % (target 20 %).\n";
     out.markdown = md.str();
     return out;
   }

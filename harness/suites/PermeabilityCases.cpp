@@ -173,9 +173,13 @@ PackingCase periodicCellCase(double sideInDiameters, double porosity, std::uint6
   return c;
 }
 
+std::string MethodSpec::pnmLaw() const {
+  return conductance + (poreMerge == "none" ? " unmerged" : "");
+}
+
 std::string MethodSpec::label() const {
   if (fluid == "pnm")
-    return "pnm " + conductance;
+    return "pnm " + pnmLaw();
   std::string s = fmt::format("lbm {} N={:g}", boundary, resolution);
   if (collision != "trt")
     s += " " + collision;
@@ -267,7 +271,7 @@ CaseRun runIsolated(const PackingCase& c, const MethodSpec& m, const fs::path& w
                                    "--json",
                                    json.string()};
   if (m.fluid == "pnm") {
-    args.insert(args.end(), {"--conductance", m.conductance});
+    args.insert(args.end(), {"--conductance", m.conductance, "--pore-merge", m.poreMerge});
   } else {
     args.insert(args.end(), {"--resolution", fmt::format("{:g}", m.resolution), "--boundary", m.boundary,
                              "--collision", m.collision});

@@ -58,9 +58,11 @@ double overlapCorrectedPorosity(const dem::Packing& packing);
 struct MethodSpec {
   std::string fluid = "pnm";                   // "pnm" | "lbm"
   std::string conductance = "thompson_fogler"; // pnm
+  std::string poreMerge = "coincident";        // pnm: dempnm/PoreMerge.hpp ("none": unmerged cells)
   double resolution = 16.0;                    // lbm: cells per diameter (requested)
   std::string boundary = "bouzidi";            // lbm
   std::string collision = "trt";               // lbm
+  std::string pnmLaw() const;                  // "thompson_fogler", "thompson_fogler unmerged"
   std::string label() const;                   // "pnm thompson_fogler", "lbm bouzidi N=24"
   std::string key() const;                     // file-name safe label
 };

@@ -85,8 +85,12 @@ void describe(std::ostringstream& md, const Plan& plan, bool quick) {
      << fmt::format("{}", fmt::join(plan.randomResolutions, ", "))
      << ". The solver rounds the cell size so each periodic side holds whole cells; the resolution used is "
         "in each case's params.\n"
-     << "- PNM conductance laws: `thompson_fogler` (default) and `chareyre_hydraulic_radius`. PNM is not "
-        "exact: its deviation is reported against porosity and never passes or fails.\n\n";
+     << "- PNM conductance laws: `thompson_fogler` (default) and `chareyre_hydraulic_radius`, on merged "
+        "pores "
+        "(`pore_merge = coincident`: cells with one power centre are one pore, their shared facets one "
+        "window, dempnm/PoreMerge.hpp); `thompson_fogler unmerged` is the network before issue 11 (every "
+        "cell a pore). PNM is not exact: its deviation is reported against porosity and never passes or "
+        "fails.\n\n";
   if (quick)
     md << "Quick mode: few packings, coarse lattices, small random boxes; the full mode runs the whole "
           "sweep.\n\n";
@@ -244,8 +248,9 @@ void tables(std::ostringstream& md, const std::vector<PackingResult>& results) {
 
   // PNM deviation as a function of porosity (mean over seeds for random packs).
   md << "### PNM deviation against porosity\n\nk_PNM / k_ref - 1, with k_ref = Z&H (SC) or the finest LBM "
-        "(FCC, random; mean and range over seeds).\n\n| family | eps | thompson_fogler | "
-        "chareyre_hydraulic_radius |\n|---|---|---|---|\n";
+        "(FCC, random; mean and range over seeds). Merged pores (pore_merge = coincident) unless marked "
+        "unmerged.\n\n| family | eps | thompson_fogler | thompson_fogler unmerged | "
+        "chareyre_hydraulic_radius |\n|---|---|---|---|---|\n";
   std::map<std::pair<int, long>, std::map<std::string, std::vector<double>>> byPorosity;
   for (const PackingResult& pr : results) {
     const double ref = pr.packing.family == Family::SimpleCubic
@@ -257,12 +262,12 @@ void tables(std::ostringstream& md, const std::vector<PackingResult>& results) {
         std::make_pair(static_cast<int>(pr.packing.family), std::lround(pr.packing.porosity * 1000.0));
     for (const Entry& e : pr.entries)
       if (e.method.fluid == "pnm" && e.run.ok)
-        byPorosity[key][e.method.conductance].push_back(relErr(e.run.k_over_d2, ref));
+        byPorosity[key][e.method.pnmLaw()].push_back(relErr(e.run.k_over_d2, ref));
   }
   for (const auto& [key, laws] : byPorosity) {
     md << "| " << familyName(static_cast<Family>(key.first)) << " | "
        << fmt::format("{:.3f}", key.second / 1000.0) << " |";
-    for (const char* law : {"thompson_fogler", "chareyre_hydraulic_radius"}) {
+    for (const char* law : {"thompson_fogler", "thompson_fogler unmerged", "chareyre_hydraulic_radius"}) {
       const auto it = laws.find(law);
       if (it == laws.end() || it->second.empty()) {
         md << " - |";
@@ -330,6 +335,7 @@ void plots(const SuiteContext& context, const std::vector<PackingResult>& result
     PlotSeries lbmS{familyName(fam) + " LBM " + primaryBoundary(fam) + " (finest)", {}, {}, {}, "scatter"};
     PlotSeries tf{familyName(fam) + " PNM thompson_fogler", {}, {}, {}, "scatter"};
     PlotSeries ch{familyName(fam) + " PNM chareyre_hydraulic_radius", {}, {}, {}, "scatter"};
+    PlotSeries tfu{familyName(fam) + " PNM thompson_fogler unmerged", {}, {}, {}, "scatter"};
     for (const PackingResult& pr : results) {
       if (pr.packing.family != fam)
         continue;
@@ -339,12 +345,13 @@ void plots(const SuiteContext& context, const std::vector<PackingResult>& result
       }
       for (const Entry& e : pr.entries)
         if (e.method.fluid == "pnm" && e.run.ok) {
-          PlotSeries& s = e.method.conductance == "thompson_fogler" ? tf : ch;
+          const std::string law = e.method.pnmLaw();
+          PlotSeries& s = law == "thompson_fogler" ? tf : law == "chareyre_hydraulic_radius" ? ch : tfu;
           s.x.push_back(pr.packing.porosity);
           s.y.push_back(e.run.k_over_d2);
         }
     }
-    for (PlotSeries* s : {&lbmS, &tf, &ch})
+    for (PlotSeries* s : {&lbmS, &tf, &tfu, &ch})
       if (!s->x.empty())
         k.series.push_back(*s);
   }
@@ -360,7 +367,7 @@ void plots(const SuiteContext& context, const std::vector<PackingResult>& result
   dev.xLabel = "porosity eps (-)";
   dev.yLabel = "k_PNM / k_ref - 1 (%)";
   for (Family fam : {Family::SimpleCubic, Family::FaceCentredCubic, Family::Random})
-    for (const char* law : {"thompson_fogler", "chareyre_hydraulic_radius"}) {
+    for (const char* law : {"thompson_fogler", "thompson_fogler unmerged", "chareyre_hydraulic_radius"}) {
       PlotSeries s{familyName(fam) + " " + law, {}, {}, {}, "scatter"};
       for (const PackingResult& pr : results) {
         if (pr.packing.family != fam)

@@ -69,6 +69,13 @@ public:
         m.conductance = law;
         methods.push_back(m);
       }
+      {
+        // The network before issue 11 (every cell a pore), beside the merged one.
+        MethodSpec m;
+        m.fluid = "pnm";
+        m.poreMerge = "none";
+        methods.push_back(m);
+      }
       for (double n : resolutions) {
         MethodSpec m;
         m.fluid = "lbm";

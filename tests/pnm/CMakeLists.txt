@@ -18,3 +18,13 @@ add_executable(pnm_boundary_drag_test pnm_boundary_drag_test.cpp)
 target_include_directories(pnm_boundary_drag_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pnm_boundary_drag_test PRIVATE porebench_pnm GTest::gtest_main porebench_options)
 gtest_discover_tests(pnm_boundary_drag_test PROPERTIES LABELS unit)
+# Merged pores and windows (dempnm/PoreMerge.hpp, issue 11).
+add_executable(pnm_merge_test pnm_merge_test.cpp)
+target_include_directories(pnm_merge_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pnm_merge_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
+gtest_discover_tests(pnm_merge_test PROPERTIES LABELS unit)
+# Throat laws as named choices: shape factor, inertial laws, slip / no-slip walls (issue 11).
+add_executable(pnm_laws_test pnm_laws_test.cpp)
+target_include_directories(pnm_laws_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pnm_laws_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
+gtest_discover_tests(pnm_laws_test PROPERTIES LABELS unit)

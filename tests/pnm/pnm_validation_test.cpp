@@ -37,10 +37,11 @@ struct ScCase {
   double ratioChareyre;
 };
 
-double scRatio(double phi, double kZh, const char* law) {
+double scRatio(double phi, double kZh, const char* law, const char* merge = "none") {
   const auto p = pnmtest::simpleCubic(std::min(phi, dem::maxSolidFraction(dem::Lattice::SimpleCubic)), 2);
   dempnm::PnmOptions o;
   o.conductance = law;
+  o.poreMerge = merge;
   const auto r = dempnm::computePermeability(p, o);
   const double s = p.packing.box.size().x / 2.0;
   const double a = p.packing.radius[0];
@@ -73,6 +74,28 @@ TEST(PnmValidation, SimpleCubicVsZickHomsy) {
     // Regression pins (+-3 %).
     EXPECT_NEAR(tf / c.ratioThompsonFogler, 1.0, 0.03) << c.phi;
     EXPECT_NEAR(ch / c.ratioChareyre, 1.0, 0.03) << c.phi;
+  }
+}
+
+// Merged pores (dempnm/PoreMerge.hpp, pore_merge = "coincident", the default): each cube is one
+// pore and each square face one window. In SC that changes exactly one thing, the window of two
+// triangles (area a each, g ~ 2 a^2) becomes one of area 2a (g ~ 4 a^2), so K_PNM must halve: checked
+// to 1 % (the pore volumes do not enter a steady permeability). Against Zick & Homsy the issue's
+// target is 20 % for phi 0.216-0.45; measured when written (Release, 2x2x2): K/K_ZH = 1.509 (phi
+// 0.216), 1.200 (0.343), 1.187 (0.45), so the target is MISSED at 0.216 and just missed at 0.343
+// (docs/pnm.md, 'Merged pores'): what is left is Thompson-Fogler's own bias (the window's area over
+// the whole centre-to-centre length), not the split. Pinned (+-3 %) to catch change, not error.
+TEST(PnmValidation, SimpleCubicMergedHalvesTheDragAndIsPinned) {
+  const auto& t = reference::zick_homsy::kSimpleCubic;
+  const double pins[] = {1.509, 1.200, 1.187};
+  for (int i : {3, 4, 5}) {
+    const double tf = scRatio(t[i].phi, t[i].k, "thompson_fogler", "coincident");
+    const double unmerged = scRatio(t[i].phi, t[i].k, "thompson_fogler", "none");
+    const double ch = scRatio(t[i].phi, t[i].k, "chareyre_hydraulic_radius", "coincident");
+    std::printf("SC merged phi=%.4f  TF K/K_ZH=%.4f (unmerged %.4f)  Chareyre K/K_ZH=%.4f\n", t[i].phi, tf,
+                unmerged, ch);
+    EXPECT_NEAR(tf / unmerged, 0.5, 0.005) << "phi " << t[i].phi;
+    EXPECT_NEAR(tf / pins[i - 3], 1.0, 0.03) << "phi " << t[i].phi;
   }
 }
 

@@ -1,0 +1,96 @@
+// Throat laws as named choices (dempnm/Conductance.hpp, issue 11): the Thompson-Fogler shape factor,
+// the two registered inertial laws, and the wall condition of the hydraulic radius (slip as YADE's
+// FlowEngine, no-slip).
+#include "dempnm/Conductance.hpp"
+#include "dempnm/FlowNetwork.hpp"
+#include "dempnm/Permeability.hpp"
+#include "tests/pnm/PnmTestPackings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace {
+
+using dempnm::PnmOptions;
+
+TEST(PnmLaws, ShapeFactorDividesTheThompsonFoglerConductanceOnly) {
+  const auto p = pnmtest::randomBed(0.42, 250, {true, true, true}, 21);
+  PnmOptions o;
+  const double k1 = dempnm::computePermeability(p, o).permeability_m2;
+  o.shapeFactor = 2.0;
+  EXPECT_NEAR(dempnm::computePermeability(p, o).permeability_m2 / k1, 0.5, 1e-10);
+  o.conductance = "chareyre_hydraulic_radius";
+  const double c2 = dempnm::computePermeability(p, o).permeability_m2;
+  o.shapeFactor = 1.0;
+  EXPECT_EQ(dempnm::computePermeability(p, o).permeability_m2, c2);
+}
+
+TEST(PnmLaws, InertialLawsMatchTheirFormulas) {
+  dempnm::ThroatGeometry w;
+  w.fluidArea = 1e-6;
+  w.length = 2e-3;
+  const double rho = 1000.0;
+  const dempnm::ThroatLaw law{1e-9, std::sqrt(4.0 * w.fluidArea / std::numbers::pi)};
+  // Paper Eq. 5: rho L U^2 / (2 D*) with U = q / A_f.
+  const double b5 = dempnm::inertialLaw("paper_eq5").function(w, law, 1e-9, 1e-9, rho);
+  EXPECT_NEAR(b5, rho * w.length / (2.0 * law.inertialDiameter * w.fluidArea * w.fluidArea), 1e-9 * b5);
+  // Constriction: K = 0.42 (1 - s) + (1 - s)^2 with s = A_f / (pi D_p^2 / 4), D_p from the smaller pore.
+  const double vSmall = 1e-9, dp = std::cbrt(6.0 * vSmall / std::numbers::pi);
+  const double s = w.fluidArea / (0.25 * std::numbers::pi * dp * dp);
+  ASSERT_LT(s, 1.0);
+  const double k = 0.42 * (1.0 - s) + (1.0 - s) * (1.0 - s);
+  const double bc = dempnm::inertialLaw("constriction").function(w, law, 1e-6, vSmall, rho);
+  EXPECT_NEAR(bc, k * rho / (2.0 * w.fluidArea * w.fluidArea), 1e-9 * bc);
+  // No loss where the window is as wide as the pore (facets inside one pore body).
+  EXPECT_EQ(dempnm::inertialLaw("constriction").function(w, law, 1e-12, 1e-12, rho), 0.0);
+  EXPECT_THROW(dempnm::inertialLaw("ergun"), std::invalid_argument);
+}
+
+TEST(PnmLaws, ConstrictionLawIsWeakerThanEq5AndVanishesAtLowRe) {
+  auto p = pnmtest::randomBed(0.42, 300, {true, true, false}, 5);
+  p.density = 1.2;
+  p.viscosity = 1.8e-5;
+  PnmOptions o;
+  o.pressureDrop = 200.0; // Re_p of order 100 for these 1 mm spheres in air
+  const double qViscous = dempnm::computePermeability(p, o).flow_rate_m3_s;
+  o.inertial = true;
+  const double qEq5 = dempnm::computePermeability(p, o).flow_rate_m3_s;
+  o.inertialLaw = "constriction";
+  const double qC = dempnm::computePermeability(p, o).flow_rate_m3_s;
+  EXPECT_LT(qEq5, qC);
+  EXPECT_LT(qC, qViscous);
+  o.pressureDrop = 1e-6; // creeping flow: the inertial part is negligible
+  const double qLow = dempnm::computePermeability(p, o).flow_rate_m3_s;
+  o.inertial = false;
+  EXPECT_NEAR(qLow / dempnm::computePermeability(p, o).flow_rate_m3_s, 1.0, 1e-6);
+}
+
+TEST(PnmLaws, SlipWallsChangeOnlyTheHydraulicRadiusAtWalls) {
+  auto walled = pnmtest::randomBed(0.44, 300, {true, true, true}, 3);
+  walled.packing.periodic = {false, false, false};
+  const auto periodic = pnmtest::randomBed(0.44, 250, {true, true, true}, 21);
+  for (const char* law : {"thompson_fogler", "chareyre_hydraulic_radius"}) {
+    PnmOptions noSlip, slip;
+    noSlip.conductance = slip.conductance = law;
+    slip.walls = "slip";
+    const auto a = dempnm::computePermeability(walled, noSlip);
+    const auto b = dempnm::computePermeability(walled, slip);
+    EXPECT_LT(b.force_balance_rel_error, 1e-8) << law;
+    if (std::string(law) == "thompson_fogler")
+      EXPECT_EQ(a.permeability_m2, b.permeability_m2); // TF does not use R_h
+    else
+      EXPECT_GT(std::abs(b.permeability_m2 / a.permeability_m2 - 1.0), 1e-3) << law;
+    // No walls: the condition changes nothing.
+    EXPECT_EQ(dempnm::computePermeability(periodic, noSlip).permeability_m2,
+              dempnm::computePermeability(periodic, slip).permeability_m2)
+        << law;
+  }
+  PnmOptions bad;
+  bad.walls = "free";
+  EXPECT_THROW(dempnm::computePermeability(walled, bad), std::invalid_argument);
+}
+
+} // namespace
