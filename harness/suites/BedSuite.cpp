@@ -250,6 +250,35 @@ public:
       }
     }
     {
+      // K against the pore merge criterion (dempnm/PoreMerge.hpp), both viscous laws, informational:
+      // the optional pore-body merge (inscribed_overlap) at overlap fractions 0.25-1.
+      Stopwatch clock;
+      CaseResult c;
+      c.name = "permeability_pore_merge_sensitivity";
+      c.method = "pnm";
+      for (const std::string law : {"thompson_fogler", "chareyre_hydraulic_radius"})
+        for (const auto& [label, mode, overlap] :
+             {std::tuple{"none", "none", 1.0}, std::tuple{"coincident", "coincident", 1.0},
+              std::tuple{"overlap_0p25", "inscribed_overlap", 0.25},
+              std::tuple{"overlap_0p5", "inscribed_overlap", 0.5},
+              std::tuple{"overlap_1", "inscribed_overlap", 1.0}}) {
+          dempnm::PnmOptions opts;
+          opts.conductance = law;
+          opts.poreMerge = mode;
+          opts.mergeOverlap = overlap;
+          const dem::PermeabilityResult r = fluidPermeability("pnm", problem, opts);
+          c.metrics["k_over_d2_" + law + "_" + label] = r.k_over_d2;
+          for (const auto& [k, v] : r.diagnostics)
+            if ((k == "merged_cells" || k == "pores") && law == "thompson_fogler")
+              c.metrics[k + "_" + std::string(label)] = v;
+        }
+      c.reference = ReferenceValue{reference::kozeny_carman::permeabilityOverD2(porosity),
+                                   "Carman-Kozeny (reference/kozeny_carman), k/d^2"};
+      c.pass = std::nullopt;
+      recordCost(c, clock);
+      out.cases.push_back(c);
+    }
+    {
       CaseResult c;
       c.name = "u_mf_references_layered";
       c.method = "reference";
@@ -297,6 +326,14 @@ public:
                    {"u_mf_beetstra_layered_m_s", uBeetstraLayers},
                    {"rel_error", metrics::relativeError(umf, uErgunLayers)},
                    {"rel_error_beetstra_layered", metrics::relativeError(umf, uBeetstraLayers)}};
+      if (law == "constriction") {
+        // The same law with cells merged into pore bodies (pore_merge = inscribed_overlap), so that
+        // A_p is a pore body's cross-section rather than one cell's.
+        dempnm::PnmOptions bodies = opts;
+        bodies.poreMerge = "inscribed_overlap";
+        c.metrics["u_mf_inscribed_overlap_m_s"] =
+            fluidPermeability("pnm", problem, bodies).flow_rate_m3_s / area;
+      }
       c.reference = ReferenceValue{uErgunLayers, ergunLayersSource};
       c.tolerance = 0.10;
       if (law == "constriction")
