@@ -1,6 +1,7 @@
 // Pore-network benchmarks (design.md contract):
 //   BM_PnmRebuild/<N>          walled box (inlet/outlet along z, walls on x and y): tessellation +
 //                              geometry + conductances + analysis + factorisation + solve + forces
+//   BM_PnmRebuildUnmerged/<N>  the same with pore_merge = none (every cell a pore; the merge's cost)
 //   BM_PnmResolve/<N>          new pressures (triangular solves, fluxes) on the unchanged network
 //   BM_PnmRebuildPeriodic/<N>, BM_PnmResolvePeriodic/<N>: the same on a fully periodic cell
 //                              (pressure jump along z).
@@ -50,12 +51,14 @@ void reportNetwork(benchmark::State& state, const dempnm::FlowNetwork& net) {
   state.counters["factor_nnz"] = static_cast<double>(net.factorNonzeros());
 }
 
-void rebuild(benchmark::State& state, bool periodic) {
+void rebuild(benchmark::State& state, bool periodic, const char* merge = "coincident") {
   const auto& p = benchProblem(static_cast<int>(state.range(0)), periodic);
   std::map<std::string, double> seconds;
   double k = 0.0;
+  dempnm::PnmOptions options;
+  options.poreMerge = merge;
   for (auto _ : state) {
-    dempnm::FlowNetwork net(p, dempnm::PnmOptions{});
+    dempnm::FlowNetwork net(p, options);
     net.solve(1.0);
     net.computeForces();
     k = net.permeability();
@@ -84,6 +87,10 @@ void resolve(benchmark::State& state, bool periodic) {
 void BM_PnmRebuild(benchmark::State& state) {
   rebuild(state, false);
 }
+// The network before issue 11 (pore_merge = none), for the cost of the merge in one run.
+void BM_PnmRebuildUnmerged(benchmark::State& state) {
+  rebuild(state, false, "none");
+}
 void BM_PnmResolve(benchmark::State& state) {
   resolve(state, false);
 }
@@ -95,6 +102,7 @@ void BM_PnmResolvePeriodic(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PnmRebuild)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PnmRebuildUnmerged)->Arg(1000)->Arg(8000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmResolve)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmRebuildPeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmResolvePeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);

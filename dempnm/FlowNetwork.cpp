@@ -69,8 +69,12 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   geom_ = computeGeometry(tess_, problem.packing.box, meanR, options.minThroatLengthFactor,
                           options.walls == "slip");
   solidVolume_ = solidVolume(problem.packing, tess_);
+  addSeconds("geometry", stopwatch.wallSeconds());
+  stopwatch.restart();
   merged_ = mergePores(tess_, geom_, problem.packing.box, mergeOptions(options),
                        options.minThroatLengthFactor * meanR);
+  addSeconds("pore_merge", stopwatch.wallSeconds());
+  stopwatch.restart();
   refreshLaws();
   addSeconds("geometry", stopwatch.wallSeconds());
 

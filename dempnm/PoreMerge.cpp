@@ -3,15 +3,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <map>
 #include <stdexcept>
-#include <tuple>
+#include <unordered_map>
 
 namespace dempnm {
 namespace {
 
 using dem::Vec3;
+
+struct WindowKey {
+  int a, b;
+  std::array<int, 3> shift;
+  bool operator==(const WindowKey&) const = default;
+};
+struct WindowKeyHash {
+  std::size_t operator()(const WindowKey& k) const {
+    std::uint64_t h = static_cast<std::uint64_t>(k.a) * 0x9E3779B97F4A7C15ull ^
+                      static_cast<std::uint64_t>(k.b) * 0xC2B2AE3D27D4EB4Full;
+    for (int s : k.shift)
+      h = (h ^ static_cast<std::uint64_t>(s + 8)) * 0x100000001B3ull;
+    return static_cast<std::size_t>(h);
+  }
+};
 
 Vec3 periodShift(const std::array<int, 3>& shift, const Vec3& size) {
   return {shift[0] * size.x, shift[1] * size.y, shift[2] * size.z};
@@ -108,8 +123,11 @@ MergedNetwork mergePores(const Tessellation& tess, const NetworkGeometry& geom, 
     }
   }
 
-  // Windows: facets grouped by (pore a, pore b, effective shift), oriented a <= b.
-  std::map<std::tuple<int, int, std::array<int, 3>>, int> index;
+  // Windows: facets grouped by (pore a, pore b, effective shift), oriented a <= b. Without merged
+  // cells every facet is its own window (no lookup).
+  std::unordered_map<WindowKey, int, WindowKeyHash> index;
+  if (m.mergedCells > 0)
+    index.reserve(nt);
   m.windowOf.assign(nt, -1);
   m.windowSign.assign(nt, 1);
   for (std::size_t t = 0; t < nt; ++t) {
@@ -127,16 +145,21 @@ MergedNetwork mergePores(const Tessellation& tess, const NetworkGeometry& geom, 
       s = {-s[0], -s[1], -s[2]};
       sign = -1;
     }
-    auto [it, inserted] = index.emplace(std::make_tuple(a, b, s), static_cast<int>(m.windows.size()));
-    if (inserted) {
+    int w = static_cast<int>(m.windows.size());
+    if (m.mergedCells > 0) {
+      const auto [it, inserted] = index.emplace(WindowKey{a, b, s}, w);
+      if (!inserted) {
+        w = it->second;
+        ++m.mergedFacets;
+      }
+    }
+    if (w == static_cast<int>(m.windows.size())) {
       m.windows.push_back({{a, b}, s});
       m.members.emplace_back();
-    } else {
-      ++m.mergedFacets;
     }
-    m.windowOf[t] = it->second;
+    m.windowOf[t] = w;
     m.windowSign[t] = sign;
-    m.members[it->second].push_back(static_cast<int>(t));
+    m.members[w].push_back(static_cast<int>(t));
   }
   updateWindowGeometry(m, geom, box, minThroatLength);
   return m;
