@@ -81,12 +81,17 @@ TEST(PnmMerge, SimpleCubicCubesAreOnePoreAndSquareFacesOneWindow) {
 }
 
 TEST(PnmMerge, NoneIsTheUnmergedNetworkBitForBitOnARandomBed) {
-  // A random packing has no coincident power centres: coincident == none, exactly.
+  // A random packing has no coincident power centres: coincident == none, exactly, for both laws
+  // (so the Chareyre-law agreement with YADE, which does not merge, is untouched).
   const auto p = pnmtest::randomBed(0.42, 250, {true, true, true}, 21);
-  const auto a = dempnm::computePermeability(p, withMerge("none"));
-  const auto b = dempnm::computePermeability(p, withMerge("coincident"));
-  EXPECT_EQ(diagnostic(b, "merged_cells"), 0.0);
-  EXPECT_EQ(a.permeability_m2, b.permeability_m2);
+  for (const char* law : {"thompson_fogler", "chareyre_hydraulic_radius"}) {
+    PnmOptions none = withMerge("none"), coincident = withMerge("coincident");
+    none.conductance = coincident.conductance = law;
+    const auto a = dempnm::computePermeability(p, none);
+    const auto b = dempnm::computePermeability(p, coincident);
+    EXPECT_EQ(diagnostic(b, "merged_cells"), 0.0) << law;
+    EXPECT_EQ(a.permeability_m2, b.permeability_m2) << law;
+  }
 }
 
 TEST(PnmMerge, MergedBalanceCarriesTheVolumeRate) {
