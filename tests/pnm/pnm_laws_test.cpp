@@ -4,11 +4,14 @@
 #include "dempnm/Conductance.hpp"
 #include "dempnm/FlowNetwork.hpp"
 #include "dempnm/Permeability.hpp"
+#include "reference/kozeny_carman/kozeny_carman.hpp"
+#include "reference/mehta_hawley/mehta_hawley.hpp"
 #include "tests/pnm/PnmTestPackings.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -91,6 +94,49 @@ TEST(PnmLaws, SlipWallsChangeOnlyTheHydraulicRadiusAtWalls) {
   PnmOptions bad;
   bad.walls = "free";
   EXPECT_THROW(dempnm::computePermeability(walled, bad), std::invalid_argument);
+}
+
+// A walled column whose spheres are generated inside every face (none is cut, so the box porosity is
+// the packing's), flow along z, walls on x and y: the network against Kozeny-Carman corrected for
+// the wall by Mehta & Hawley 1969 (reference/mehta_hawley, [MEM]). Band +-40 % for thompson_fogler,
+// as for the periodic random packings (pnm_validation_test: KC's constant, size spread, small
+// samples), since TF does not see the wall condition; the Chareyre law is printed for both walls.
+TEST(PnmLaws, WalledColumnAgainstKozenyCarmanWithTheMehtaHawleyWallFactor) {
+  const double r = 0.5e-3, eps = 0.47; // walls loosen the layers next to them: 0.44 jams
+  const int n = 400;
+  const double side = std::cbrt(n * 4.0 / 3.0 * std::numbers::pi * r * r * r * (1.0 + 0.04) / (1.0 - eps));
+  dem::PermeabilityProblem p;
+  p.packing = dem::randomPacking(dem::Box{{0, 0, 0}, {side, side, side}}, {false, false, false}, eps, r, 0.2,
+                                 9, dem::RandomPackingOptions{0.02, 0.0, 400000});
+  p.viscosity = 1e-3;
+  p.axis = 2;
+  double d = 0.0;
+  for (std::size_t i = 0; i < p.packing.size(); ++i) {
+    d += 2.0 * p.packing.radius[i];
+    for (int a = 0; a < 3; ++a) {
+      ASSERT_GE(p.packing.centre[i][a] - p.packing.radius[i], -1e-9 * side) << "sphere " << i << " cut";
+      ASSERT_LE(p.packing.centre[i][a] + p.packing.radius[i], side * (1.0 + 1e-9))
+          << "sphere " << i << " cut";
+    }
+  }
+  d /= static_cast<double>(p.packing.size());
+  for (const char* law : {"thompson_fogler", "chareyre_hydraulic_radius"})
+    for (const char* walls : {"no-slip", "slip"}) {
+      PnmOptions o;
+      o.conductance = law;
+      o.walls = walls;
+      const auto res = dempnm::computePermeability(p, o);
+      EXPECT_NEAR(res.porosity, dem::porosity(p.packing), 1e-6)
+          << "spheres are not cut, porosity is the packing's";
+      const double m = reference::mehta_hawley::wallFactor(
+          d, reference::mehta_hawley::rectangleHydraulicDiameter(side, side), res.porosity);
+      const double kRef = reference::kozeny_carman::permeability(d, res.porosity) / (m * m);
+      const double ratio = res.permeability_m2 / kRef;
+      std::printf("walled column eps=%.4f D/d=%.2f M=%.4f %s %s k/k_KC,MH=%.4f (k/k_KC=%.4f)\n", res.porosity,
+                  side / d, m, law, walls, ratio, ratio / (m * m));
+      if (std::string(law) == "thompson_fogler")
+        EXPECT_NEAR(ratio, 1.0, 0.4) << walls;
+    }
 }
 
 } // namespace

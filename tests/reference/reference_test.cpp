@@ -7,6 +7,7 @@
 #include "reference/ergun/ergun.hpp"
 #include "reference/hertz/hertz.hpp"
 #include "reference/kozeny_carman/kozeny_carman.hpp"
+#include "reference/mehta_hawley/mehta_hawley.hpp"
 #include "reference/rayleigh/rayleigh.hpp"
 #include "reference/rong/rong.hpp"
 #include "reference/tenneti/tenneti.hpp"
@@ -99,6 +100,15 @@ TEST(KozenyCarman, HandValues) {
   EXPECT_NEAR(reference::kozeny_carman::pressureGradient(0.01, 0.4, 1e-3, 1e-3),
               1e-3 * 0.01 / (1e-6 * 9.8765432e-4), 1e-3);
   EXPECT_THROW(reference::kozeny_carman::permeabilityOverD2(1.0), std::invalid_argument);
+}
+
+TEST(MehtaHawley, HandValuesAndLimits) {
+  // D/d = 10, eps = 0.4: M = 1 + (2/3) 0.1 / 0.6 = 1.1111.
+  EXPECT_NEAR(reference::mehta_hawley::wallFactor(1e-3, 1e-2, 0.4), 1.0 + 1.0 / 9.0, 1e-12);
+  EXPECT_NEAR(reference::mehta_hawley::wallFactor(1e-3, 1e3, 0.4), 1.0, 1e-6); // wide column: no wall
+  EXPECT_NEAR(reference::mehta_hawley::rectangleHydraulicDiameter(2.0, 2.0), 2.0, 1e-15); // square: side
+  EXPECT_THROW(reference::mehta_hawley::wallFactor(1e-3, 0.0, 0.4), std::invalid_argument);
+  EXPECT_THROW(reference::mehta_hawley::wallFactor(1e-3, 1e-2, 1.0), std::invalid_argument);
 }
 
 TEST(Ergun, MinimumFluidisationMatchesPhysicsSection4) {
