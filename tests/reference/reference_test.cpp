@@ -105,8 +105,8 @@ TEST(KozenyCarman, HandValues) {
 TEST(MehtaHawley, HandValuesAndLimits) {
   // D/d = 10, eps = 0.4: M = 1 + (2/3) 0.1 / 0.6 = 1.1111.
   EXPECT_NEAR(reference::mehta_hawley::wallFactor(1e-3, 1e-2, 0.4), 1.0 + 1.0 / 9.0, 1e-12);
-  EXPECT_NEAR(reference::mehta_hawley::wallFactor(1e-3, 1e3, 0.4), 1.0, 1e-6); // wide column: no wall
-  EXPECT_NEAR(reference::mehta_hawley::rectangleHydraulicDiameter(2.0, 2.0), 2.0, 1e-15); // square: side
+  EXPECT_NEAR(reference::mehta_hawley::wallFactor(1e-3, 1e3, 0.4), 1.0 + 1.0 / 0.9e6, 1e-12); // wide column
+  EXPECT_NEAR(reference::mehta_hawley::rectangleHydraulicDiameter(2.0, 2.0), 2.0, 1e-15);     // square: side
   EXPECT_THROW(reference::mehta_hawley::wallFactor(1e-3, 0.0, 0.4), std::invalid_argument);
   EXPECT_THROW(reference::mehta_hawley::wallFactor(1e-3, 1e-2, 1.0), std::invalid_argument);
 }
