@@ -228,9 +228,8 @@ void FlowNetwork::expandToCells() {
         poreP_[merged_.poreOf[c]] + (periodicAxis ? merged_.offset[c][problem_.axis] * pressureDrop_ : 0.0);
   for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
     const int w = merged_.windowOf[t];
-    const double af = merged_.windowGeometry[w < 0 ? 0 : w].fluidArea;
-    flux_[t] =
-        w < 0 || !(af > 0.0) ? 0.0 : merged_.windowSign[t] * windowQ_[w] * geom_.throats[t].fluidArea / af;
+    const double af = w < 0 ? 0.0 : merged_.windowGeometry[w].fluidArea;
+    flux_[t] = af > 0.0 ? merged_.windowSign[t] * windowQ_[w] * geom_.throats[t].fluidArea / af : 0.0;
   }
 }
 
