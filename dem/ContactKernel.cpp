@@ -434,4 +434,37 @@ double ContactKernel::elasticEnergy(const ParticleStore& store, const NeighbourL
   return e;
 }
 
+std::vector<ContactView> ContactKernel::contacts(const ParticleStore& store,
+                                                 const NeighbourList& list) const {
+  std::vector<ContactView> out;
+  if (!hasPairs())
+    return out;
+  const std::vector<Vec3>& x = store.position;
+  const std::vector<double>& r = store.radius;
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    for (std::uint32_t k = list.start()[i]; k < list.start()[i + 1]; ++k) {
+      const std::size_t j = list.neighbour()[k];
+      const Vec3 image = x[j] + list.box().imageShift[list.imageCode()[k]];
+      const double overlap = r[i] + r[j] - norm(image - x[i]);
+      if (overlap > 0.0) {
+        const double rStar = r[i] * r[j] / (r[i] + r[j]);
+        const double force = pairConstants(store.material[i], store.material[j]).normal.hertz43E *
+                             std::sqrt(rStar * overlap) * overlap;
+        out.push_back({store.sceneIndex[i], store.sceneIndex[j], x[i], image, overlap, force});
+      }
+    }
+    for (std::size_t k = 0; k < wallPoint_.size(); ++k) {
+      const double distance = dot(x[i] - wallPoint_[k], wallNormal_[k]);
+      const double overlap = r[i] - distance;
+      if (overlap > 0.0 && store.inverseMass[i] > 0.0) {
+        const MaterialPair& mp = wallTable_[k * static_cast<std::size_t>(materialCount_) +
+                                            static_cast<std::size_t>(store.material[i])];
+        const double force = mp.normal.hertz43E * std::sqrt(r[i] * overlap) * overlap;
+        out.push_back({store.sceneIndex[i], -1, x[i], x[i] - distance * wallNormal_[k], overlap, force});
+      }
+    }
+  }
+  return out;
+}
+
 } // namespace dem

@@ -24,6 +24,7 @@
 // arrays, thread k > 0 into its own buffer, summed afterwards (no atomics, no races).
 #pragma once
 
+#include "dem/ContactView.hpp"
 #include "dem/NeighbourList.hpp"
 #include "dem/ParticleStore.hpp"
 #include "dem/Scene.hpp"
@@ -73,6 +74,8 @@ public:
                     double limit) const;
   // Hertz elastic energy of the current contacts, J (hertzElasticEnergy).
   double elasticEnergy(const ParticleStore& store, const NeighbourList& list) const;
+  // The touching pairs and particle-wall contacts of the current positions (dem/ContactView.hpp).
+  std::vector<ContactView> contacts(const ParticleStore& store, const NeighbourList& list) const;
 
 private:
   using PairPassFn = void (ContactKernel::*)(ParticleStore&, const NeighbourList&);

@@ -451,6 +451,10 @@ double Simulation::elasticEnergy() const {
   return impl_->contact.elasticEnergy(impl_->store, impl_->neighbours);
 }
 
+std::vector<ContactView> Simulation::contacts() const {
+  return impl_->contact.contacts(impl_->store, impl_->neighbours);
+}
+
 std::size_t Simulation::contactCount() const {
   return impl_->contact.contactCount();
 }

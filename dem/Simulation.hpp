@@ -34,6 +34,7 @@
 // Lifetime: spans returned by the accessors stay valid until the next non-const call.
 #pragma once
 
+#include "dem/ContactView.hpp"
 #include "dem/FluidModel.hpp"
 #include "dem/InstabilityError.hpp"
 #include "dem/Packing.hpp"
@@ -138,6 +139,9 @@ public:
   double elasticEnergy() const;
   std::size_t contactCount() const;  // touching particle pairs + particle-wall contacts (last evaluation)
   double maxOverlapFraction() const; // largest delta_n / min(R) over contacts (last evaluation)
+  // Every touching pair and particle-wall contact at the current positions, each once, with its
+  // elastic normal force (dem/ContactView.hpp); for views, not for the step.
+  std::vector<ContactView> contacts() const;
   std::size_t neighbourListBuilds() const;
 
 private:

@@ -53,7 +53,8 @@ public:
   const std::vector<dem::Vec3>& particleForces() const { return particleForce_; }
   const std::array<dem::Vec3, 6>& wallForces() const { return wallForce_; }
   const std::vector<double>& porePressure() const { return pressure_; }
-  const std::vector<double>& throatFlux() const { return flux_; } // pore[0] -> pore[1], m^3/s
+  const std::vector<double>& throatFlux() const { return flux_; }      // pore[0] -> pore[1], m^3/s
+  const std::vector<ThroatLaw>& lawPerThroat() const { return laws_; } // conductance g per throat
 
   const Tessellation& tessellation() const { return tess_; }
   const NetworkGeometry& geometry() const { return geom_; }

@@ -81,9 +81,12 @@ public:
   std::vector<std::pair<std::string, double>> diagnostics() const override;
 
   // After the last exchange:
-  double pressureDrop() const { return pressureDrop_; }            // Pa
-  double superficialRelativeVelocity() const;                      // Q / A along z, m/s
+  double pressureDrop() const { return pressureDrop_; } // Pa
+  double superficialRelativeVelocity() const;           // Q / A along z, m/s
   double porosity() const { return porosity_; }
+  // The network of the last exchange (nullptr before the first), for views (harness/OutputNetwork).
+  const FlowNetwork* network() const { return network_.get(); }
+  const PnmFluidConfig& config() const { return options_; }
 
 private:
   void rebuild(const dem::ParticleStateView& state);

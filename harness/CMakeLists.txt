@@ -17,6 +17,11 @@ add_library(porebench_harness STATIC
   Output.cpp
   OutputH5.cpp
   OutputParticles.cpp
+  OutputMesh.cpp
+  OutputNetwork.cpp
+  OutputContacts.cpp
+  OutputLattice.cpp
+  OutputViews.cpp
   Plot.cpp
   Report.cpp
   Builder.cpp

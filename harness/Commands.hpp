@@ -38,6 +38,7 @@ struct PermeabilityCommandOptions {
   double viscosity = 1.8e-5;  // Pa s
   double density = 1.2;       // kg/m^3
   std::filesystem::path json; // empty: print only
+  std::filesystem::path out;  // views for ParaView (network.xdmf or lattice.xdmf); empty: none
   int threads = 0;
 };
 int permeabilityCommand(const PermeabilityCommandOptions& options);

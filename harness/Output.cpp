@@ -1,6 +1,8 @@
 // Output: see Output.hpp.
 #include "harness/Output.hpp"
 
+#include "harness/Progress.hpp"
+
 #include <fmt/format.h>
 
 #include <ctime>
@@ -62,6 +64,8 @@ void recordCost(CaseResult& c, const Stopwatch& clock) {
   c.wall_s = clock.wallSeconds();
   c.cpu_s = clock.cpuSeconds();
   c.peak_rss_mb = peakRssMb();
+  if (SuiteProgress* progress = SuiteProgress::current())
+    progress->caseDone(c.name, c.wall_s);
 }
 
 Json caseToJson(const CaseResult& c) {

@@ -1,5 +1,7 @@
 // PermeabilityCommand: `porebench permeability --packing FILE.csv --box x0,y0,z0,x1,y1,z1
-// [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--set KEY=VALUE ...] [--json FILE]` (design.md);
+// [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--set KEY=VALUE ...] [--json FILE] [--out DIR]`
+// (design.md); --out DIR also writes the views for ParaView (network.xdmf/.h5 for pnm, lattice.xdmf/.h5
+// for lbm; docs/harness.md "Views");
 // --resolution, --conductance, --boundary and --collision stand for the keys of those names.
 // Reads the packing (dem/PackingIo), poses dem::PermeabilityProblem and hands it with the settings
 // to the model's row of the registry (harness/models/FluidModels.hpp), which reads them with the
@@ -93,7 +95,10 @@ int permeabilityCommand(const PermeabilityCommandOptions& o) {
     std::any options = model->permeabilityDefaults();
     model->readPermeability(TomlParamSource(table), options);
     table.finish(); // an unknown key stops here, before the run
-    r = model->permeability(problem, options, o.threads);
+    if (!o.out.empty() && !model->permeabilityViews)
+      throw std::invalid_argument("--out: the fluid model \"" + o.fluid + "\" writes no views");
+    r = o.out.empty() ? model->permeability(problem, options, o.threads)
+                      : model->permeabilityViews(problem, options, o.threads, o.out);
   } catch (const SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -61,6 +61,8 @@ Json plotSpecToJson(const PlotSpec& spec) {
     line["value"] = l.value;
     line["vertical"] = l.vertical;
     line["label"] = l.label;
+    if (l.band > 0.0)
+      line["band"] = l.band;
     lines.push_back(line);
   }
   j["lines"] = lines;
@@ -132,9 +134,11 @@ Plot makePlot(const PlotSpec& spec, const fs::path& outDir) {
     std::cerr << "warning: plot " << spec.name << " not drawn: " << error << "\n";
     return Plot{{},
                 "Plot \"" + spec.title + "\" was not drawn: " + error + " (data: plot-data/" + spec.name +
-                    ".json)"};
+                    ".json)",
+                "plot-data/" + spec.name + ".json",
+                spec.headline};
   }
-  return Plot{spec.name + ".png", spec.caption};
+  return Plot{spec.name + ".png", spec.caption, "plot-data/" + spec.name + ".json", spec.headline};
 }
 
 } // namespace harness

@@ -33,6 +33,7 @@ struct PlotLine {
   double value = 0.0;
   bool vertical = false;
   std::string label;
+  double band = 0.0; // half-width of a shaded tolerance band around value (same units); 0: none
 };
 
 struct PlotSpec {
@@ -45,12 +46,15 @@ struct PlotSpec {
   std::string caption; // shown under the plot in the report
   // Extra points drawn with a distinct marker and annotated (e.g. a Pareto front); optional.
   std::optional<PlotSeries> highlight;
+  bool headline = false; // Plot::headline: shown on the report's first screen
 };
 
 Json plotSpecToJson(const PlotSpec& spec);
 
-// Draws `spec` into outDir/<name>.png. Never throws for a missing python/matplotlib (see above);
-// throws std::invalid_argument for a malformed spec (bad name, x/y sizes differ).
+// Style (harness/plots/xy.py): every series, highlight and line gets its own colour and dash
+// pattern from one cycle, so no two share a colour; a line with a band is drawn with its shaded
+// tolerance band. Draws `spec` into outDir/<name>.png. Never throws for a missing python/matplotlib (see
+// above); throws std::invalid_argument for a malformed spec (bad name, x/y sizes differ).
 Plot makePlot(const PlotSpec& spec, const std::filesystem::path& outDir);
 
 // Runs `<python> <scripts>/<script> ARGS...`; returns "" on success, otherwise the reason

@@ -1,11 +1,13 @@
 // RunCommand: `porebench run SCENE.toml [--fluid pnm|lbm] [--set KEY=VALUE]... [--out DIR] [--threads N]`.
 // Read and validate the scene and build the simulation first; only then create DIR and write
-// result.h5/.xdmf (samples), particles.csv (final state) and summary.json (one case; with a fluid
+// result.h5/.xdmf (samples), the views (contacts/network/lattice .xdmf, harness/OutputViews.hpp),
+// particles.csv (final state) and summary.json (one case; with a fluid
 // model also its mean fluid velocity and diagnostics, as metrics fluid_*).
 #include "harness/Builder.hpp"
 #include "harness/Commands.hpp"
 #include "harness/Output.hpp"
 #include "harness/OutputParticles.hpp"
+#include "harness/OutputViews.hpp"
 #include "harness/Progress.hpp"
 #include "harness/SceneOverrides.hpp"
 #include "harness/SceneReader.hpp"
@@ -101,6 +103,11 @@ int runCommand(const RunCommandOptions& o) {
       writer = std::make_unique<ParticleResultWriter>(outDir, scene);
       writer->sample(*sim);
     }
+    std::unique_ptr<RunViews> views;
+    if (file.output.views) {
+      views = std::make_unique<RunViews>(outDir, *sim);
+      views->sample(*sim);
+    }
     const std::size_t n = stepsFor(scene.run.duration, dt);
     const std::size_t every =
         scene.run.outputInterval > 0.0 ? stepsFor(scene.run.outputInterval, dt) : n; // final state only
@@ -108,8 +115,11 @@ int runCommand(const RunCommandOptions& o) {
     Progress progress("run", n);
     for (std::size_t k = 1; k <= n; ++k) {
       sim->step();
-      if (writer && (k % every == 0 || k == n))
+      const bool due = k % every == 0 || k == n;
+      if (writer && due)
         writer->sample(*sim);
+      if (views && due)
+        views->sample(*sim);
       if ((k & 63) == 0)
         progress.update(k, sim->time());
     }
@@ -117,6 +127,8 @@ int runCommand(const RunCommandOptions& o) {
     const double runWall = runClock.wallSeconds();
     if (writer)
       writer->finish();
+    if (views)
+      views->finish();
     if (file.output.csv)
       writeParticlesCsv(outDir / "particles.csv", *sim);
 

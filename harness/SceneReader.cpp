@@ -43,6 +43,10 @@ const dem::ParamTable<OutputSettings>& outputParams() {
        .field = dem::field<&OutputSettings::hdf5>(),
        .doc = "write result.h5 + result.xdmf (particles at every sample)"},
       {.key = "csv", .field = dem::field<&OutputSettings::csv>(), .doc = "write particles.csv (final state)"},
+      {.key = "views",
+       .field = dem::field<&OutputSettings::views>(),
+       .doc = "write the ParaView views at every sample: contacts.xdmf (force chains), network.xdmf (pnm) "
+              "or lattice.xdmf (lbm)"},
   }};
   return table;
 }

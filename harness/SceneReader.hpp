@@ -43,8 +43,9 @@ struct SettlingStage {
 
 // What `porebench run` writes besides summary.json.
 struct OutputSettings {
-  bool hdf5 = true; // result.h5 + result.xdmf, particles at every output sample
-  bool csv = true;  // particles.csv, final state
+  bool hdf5 = true;  // result.h5 + result.xdmf, particles at every output sample
+  bool csv = true;   // particles.csv, final state
+  bool views = true; // contacts/network/lattice .xdmf + .h5 at every output sample (OutputViews.hpp)
 };
 
 // The checks of the reader itself.

@@ -39,6 +39,8 @@ struct CaseResult {
 struct Plot {
   std::filesystem::path png; // relative to the output directory
   std::string caption;
+  std::filesystem::path data; // the data behind it (plot-data/<name>.json), relative; empty: none
+  bool headline = false;      // carries the suite's answer: shown on the report's first screen
 };
 
 // A 1-D or 2-D numeric dataset for results.h5, with its units.
@@ -49,12 +51,25 @@ struct Dataset {
   std::string units;
 };
 
+// Where one suite's share lies in a merged result (mergeSuiteResults, harness/Report.hpp).
+struct SuitePart {
+  std::string suite;
+  std::string headline; // the suite's SuiteResult::headline
+  std::string markdown; // the suite's SuiteResult::markdown
+  std::size_t caseBegin = 0, caseEnd = 0, plotBegin = 0, plotEnd = 0;
+};
+
 struct SuiteResult {
   std::string suite;
   std::vector<CaseResult> cases;
   std::vector<Plot> plots;
   std::vector<Dataset> datasets;
   std::string markdown; // report body (sections, tables); the writer adds header, summary table, plots
+  // The answer in one line, shown on the report's first screen after the pass/fail counts, e.g.
+  // "PNM within 12 % of LBM at Re <= 1, 30 % at Re = 100"; empty: the report writes the worst
+  // relative error of the cases instead (Report.hpp).
+  std::string headline;
+  std::vector<SuitePart> parts; // filled by mergeSuiteResults; empty for a single suite
 };
 
 struct SuiteContext {
@@ -82,6 +97,7 @@ const std::vector<std::string>& quickSuiteParts();
 // Runs the named suites in turn and merges their results under `name` (used by "quick" and
 // "all"). A suite that throws becomes a failed case "<suite>: error" with the message, and the
 // others still run. Defined in harness/suites/QuickSuite.cpp.
-SuiteResult runComposite(const std::string& name, const std::vector<std::string>& parts, const SuiteContext& context);
+SuiteResult runComposite(const std::string& name, const std::vector<std::string>& parts,
+                         const SuiteContext& context);
 
 } // namespace harness

@@ -2,6 +2,7 @@
 // its SuiteResult to the report writer (harness/Report.hpp).
 #include "harness/Commands.hpp"
 #include "harness/Output.hpp"
+#include "harness/Progress.hpp"
 #include "harness/Report.hpp"
 #include "harness/SceneReader.hpp"
 #include "harness/Suite.hpp"
@@ -9,6 +10,7 @@
 #include <H5Cpp.h>
 
 #include <iostream>
+#include <unistd.h>
 
 namespace harness {
 
@@ -31,7 +33,13 @@ int suiteCommand(const SuiteCommandOptions& o) {
     context.quick = o.quick;
     context.outDir = outDir;
     context.threads = o.threads;
-    const SuiteResult result = it->second()->run(context);
+    SuiteProgress progress(o.name, previousCaseWall(outDir / "summary.json"), isatty(STDERR_FILENO) != 0);
+    SuiteResult result;
+    {
+      const SuiteProgress::Scope installed(progress);
+      result = it->second()->run(context);
+    }
+    progress.finish();
     ReportOptions report;
     report.outDir = outDir;
     report.threads = threads;

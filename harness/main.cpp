@@ -105,6 +105,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   permCmd->add_option("--density", perm.density, "fluid density (kg/m^3)")->check(CLI::PositiveNumber);
   permCmd->add_option("--json", perm.json, "also write the result to this JSON file");
+  permCmd->add_option("--out", perm.out,
+                      "also write ParaView views into this folder: network.xdmf (pnm) or lattice.xdmf (lbm)");
   permCmd->add_option("--threads", perm.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
 
   harness::SuiteCommandOptions suite;

@@ -1,6 +1,7 @@
 // LbmFluidModel: see LbmFluidModel.hpp.
 #include "lbm/LbmFluidModel.hpp"
 
+#include "lbm/FieldSample.hpp"
 #include "lbm/Lattice.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
@@ -218,6 +219,16 @@ std::vector<std::pair<std::string, double>> LbmFluidModel::diagnostics() const {
           {"mass_added_fraction", massAdded_ / solver_->fluidMass()},
           {"develop_flow_steps", static_cast<double>(developSteps_)},
           {"develop_flow_converged", developConverged_ ? 1.0 : 0.0}};
+}
+
+FieldSample LbmFluidModel::fieldSample(int stride) const {
+  Lattice lattice;
+  lattice.dx = units_->dx();
+  for (int a = 0; a < 3; ++a) {
+    lattice.cells[a] = cells_[a];
+    lattice.offset[a] = offset_[a];
+  }
+  return sampleFields(*solver_, lattice, *units_, config_.box.lo, stride);
 }
 
 } // namespace lbm

@@ -68,6 +68,7 @@ namespace lbm {
 class Solver;
 class Units;
 struct LatticeSphere;
+struct FieldSample;
 
 struct LbmFluidConfig {
   dem::Box box;
@@ -118,6 +119,10 @@ public:
   // largest fluid speed seen at the health checks (as a Mach number), particle links, the change of the mean
   // fluid density from 1 and the mass the correction added, as a fraction of the fluid mass.
   std::vector<std::pair<std::string, double>> diagnostics() const override;
+  // The current fields on every stride-th node, SI (lbm/FieldSample.hpp), for views.
+  FieldSample fieldSample(int stride) const;
+  // Lattice nodes (all layers), for choosing a stride.
+  long long nodes() const { return static_cast<long long>(cells_[0]) * cells_[1] * cells_[2]; }
 
 private:
   void developFlow(std::vector<LatticeSphere> atRest, double time);

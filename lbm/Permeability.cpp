@@ -8,6 +8,7 @@
 #include "lbm/Permeability.hpp"
 
 #include "dem/Stopwatch.hpp"
+#include "lbm/FieldSample.hpp"
 #include "lbm/Lattice.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
@@ -265,6 +266,8 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
       {"steps", double(steps)},       {"mach_max", Units::mach(solver->maxSpeed())},
       {"reynolds", us * dLu / nu},    {"superficial_velocity_lu", us},
       {"pressure_gradient_lu", grad}, {"particle_links", double(geo.particleLinks().size())}};
+  if (options.fields)
+    *options.fields = sampleFields(*solver, lattice, units, pk.box.lo, options.fieldStride);
   r.wall_s = stopwatch.wallSeconds();
   return r;
 }

@@ -16,6 +16,8 @@
 
 namespace lbm {
 
+struct FieldSample; // lbm/FieldSample.hpp
+
 // Collision operator. TRT (Ginzburg) is the default: with a fixed magic parameter the steady
 // solution, hence the permeability, does not depend on tau. BGK is kept for comparison.
 enum class Collision { Trt, Bgk };
@@ -36,6 +38,10 @@ struct LbmOptions {
   int maxSteps = 200000;     // error if not converged by then
   double reynolds = 0.01;    // target Re = U_s d / nu used to size the driving (Stokes regime)
   int threads = 0;           // OpenMP threads, 0 = the OpenMP default
+  // Views: if not null, filled with the steady fields on every fieldStride-th node
+  // (lbm/FieldSample.hpp; `porebench permeability --fluid lbm --out DIR`). Not a scene key.
+  FieldSample* fields = nullptr;
+  int fieldStride = 1;
 };
 
 // Throws std::invalid_argument naming the option and the allowed range on bad input (including a

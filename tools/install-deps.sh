@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(cmake ninja-build g++ git libeigen3-dev libcgal-dev libsuitesparse-dev libhdf5-dev libgtest-dev
           libbenchmark-dev libtoml11-dev libcli11-dev libfmt-dev nlohmann-json3-dev python3 python3-matplotlib python3-h5py
           python3-numpy python3-markdown clang-format
+          chromium # headless, for the report's browser test (tests/harness/browser_test.py): 63 s to install
           # OpenBLAS, serial build: becomes libblas.so.3/liblapack.so.3 through Debian's alternatives.
           # Supernodal CHOLMOD (the pore-network pressure solve) is BLAS-bound; against the reference
           # netlib BLAS it cuts BM_PnmRebuildPeriodic/8000 from 3.55 to 1.09 s CPU (docs/pnm.md).

@@ -1,13 +1,20 @@
 // FluidModels: the rows of the fluid-model registry (design in FluidModels.hpp).
 #include "harness/models/FluidModels.hpp"
 
+#include "dem/Stopwatch.hpp"
+#include "dempnm/FlowNetwork.hpp"
 #include "dempnm/Params.hpp"
 #include "dempnm/Permeability.hpp"
 #include "dempnm/PnmFluidModel.hpp"
+#include "harness/OutputLattice.hpp"
+#include "harness/OutputNetwork.hpp"
+#include "lbm/FieldSample.hpp"
 #include "lbm/LbmFluidModel.hpp"
 #include "lbm/Params.hpp"
 #include "lbm/Permeability.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <stdexcept>
 
@@ -71,6 +78,24 @@ dem::PermeabilityResult pnmPermeability(const dem::PermeabilityProblem& problem,
   return dempnm::computePermeability(problem, std::any_cast<const dempnm::PnmOptions&>(options));
 }
 
+// The fixed-bed network as computePermeability runs it (solve at options.pressureDrop, forces),
+// keeping the network for its view.
+dem::PermeabilityResult pnmPermeabilityViews(const dem::PermeabilityProblem& problem, const std::any& options,
+                                             int, const std::filesystem::path& dir) {
+  const auto& o = std::any_cast<const dempnm::PnmOptions&>(options);
+  if (!(o.pressureDrop > 0.0) || !std::isfinite(o.pressureDrop))
+    throw std::invalid_argument("pnm: PnmOptions::pressureDrop must be a finite value > 0 Pa");
+  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  dempnm::FlowNetwork net(problem, o);
+  net.solve(o.pressureDrop);
+  net.computeForces();
+  dem::PermeabilityResult r = net.result();
+  r.wall_s = stopwatch.wallSeconds();
+  writeLineMesh(dir, "network",
+                networkMesh(net, problem.packing.box, problem.packing.periodic, problem.axis));
+  return r;
+}
+
 // [lbm]: D3Q19 lattice Boltzmann with moving bounce-back particles.
 std::vector<ParamSection> lbmSchema() {
   return {{"[lbm]", "the coupled lattice Boltzmann model of `porebench run` (lbm/LbmFluidModel.hpp)",
@@ -121,14 +146,36 @@ dem::PermeabilityResult lbmPermeability(const dem::PermeabilityProblem& problem,
   return lbm::computePermeability(problem, o);
 }
 
+// Views of the steady lattice: every node up to kLatticeViewNodes, else every stride-th node.
+constexpr double kLatticeViewNodes = 4.0e6;
+
+dem::PermeabilityResult lbmPermeabilityViews(const dem::PermeabilityProblem& problem, const std::any& options,
+                                             int threads, const std::filesystem::path& dir) {
+  auto o = std::any_cast<const lbm::LbmOptions&>(options);
+  if (threads != 0)
+    o.threads = threads;
+  lbm::FieldSample fields;
+  o.fields = &fields;
+  double dMean = 0.0;
+  for (double r : problem.packing.radius)
+    dMean += 2.0 * r / static_cast<double>(problem.packing.size());
+  const dem::Vec3 size = problem.packing.box.size();
+  const double nodes = size.x * size.y * size.z / std::pow(dMean / o.resolution, 3.0);
+  o.fieldStride = std::max(1, static_cast<int>(std::ceil(std::cbrt(nodes / kLatticeViewNodes))));
+  const dem::PermeabilityResult r = lbm::computePermeability(problem, o);
+  writeLatticeView(dir, "lattice", fields);
+  return r;
+}
+
 } // namespace
 
 const std::vector<FluidModelRow>& fluidModels() {
   static const std::vector<FluidModelRow> rows = {
       {"pnm", "pore network, explicit sequential coupling (paper Fig. 2), flow along z", pnmSchema,
-       pnmDefaults, readPnm, buildPnm, pnmPermeabilityDefaults, readPnmPermeability, pnmPermeability},
+       pnmDefaults, readPnm, buildPnm, pnmPermeabilityDefaults, readPnmPermeability, pnmPermeability,
+       pnmPermeabilityViews},
       {"lbm", "D3Q19 lattice Boltzmann with moving bounce-back particles", lbmSchema, lbmDefaults, readLbm,
-       buildLbm, lbmPermeabilityDefaults, readLbmPermeability, lbmPermeability},
+       buildLbm, lbmPermeabilityDefaults, readLbmPermeability, lbmPermeability, lbmPermeabilityViews},
   };
   return rows;
 }

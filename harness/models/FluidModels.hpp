@@ -17,6 +17,7 @@
 
 #include <any>
 #include <array>
+#include <filesystem>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -57,6 +58,11 @@ struct FluidModelRow {
   void (*readPermeability)(const dem::ParamSource& table, std::any& options) = nullptr;
   dem::PermeabilityResult (*permeability)(const dem::PermeabilityProblem& problem, const std::any& options,
                                           int threads) = nullptr;
+  // The same run, also writing its ParaView views into `dir` (`porebench permeability --out DIR`:
+  // network.xdmf/.h5 for pnm, lattice.xdmf/.h5 for lbm; docs/harness.md "Views"); nullptr: none.
+  dem::PermeabilityResult (*permeabilityViews)(const dem::PermeabilityProblem& problem,
+                                               const std::any& options, int threads,
+                                               const std::filesystem::path& dir) = nullptr;
 };
 
 const std::vector<FluidModelRow>& fluidModels();

@@ -1,8 +1,12 @@
 #!/usr/bin/python3
-"""report.md -> self-contained report.html: report_html.py REPORT.md OUT.html TITLE.
+"""report.md -> self-contained report.html: report_html.py REPORT.md OUT.html TITLE [PAGE.json].
 
 Run by harness::writeReport (harness/Report.cpp) after report.md is written; OUT.html is the
-temporary name of the atomic write. The Markdown is converted by Python-Markdown (Debian
+temporary name of the atomic write. With PAGE.json (what Report.cpp passes) the page answers
+first (report_page.py builds the parts): the header, one verdict line per suite with its headline
+plots, the filterable and sortable case table, then the suites' sections (PAGE.json's body_md)
+with each plot's suite, command and data. Without it, report.md is converted as it stands.
+The Markdown is converted by Python-Markdown (Debian
 python3-markdown) with its `tables` and `fenced_code` extensions, then the element tree is adjusted
 so that the page needs nothing outside itself and reads like the report:
 - an image with a relative path is embedded as a data: URI (base64 of the file next to
@@ -20,6 +24,7 @@ Exit status 3 means Python-Markdown is missing.
 """
 import base64
 import html
+import json
 import mimetypes
 import os
 import sys
@@ -42,17 +47,25 @@ pre{background:#f1f3f5;padding:.6rem;overflow-x:auto}img{max-width:100%;border:1
 td.pass{color:#17692e;font-weight:600}td.fail{color:#b3261e;font-weight:600}figure{margin:1rem 0}figcaption{font-size:.9rem;color:#4a5866}"""
 
 
+def slug(text):
+    return "".join(c if c.isalnum() else "-" for c in text.lower()).strip("-")
+
+
 def text_of(element):
     return "".join(element.itertext()).strip()
 
 
 class SelfContained(Treeprocessor):
-    def __init__(self, md, image_dir):
+    def __init__(self, md, image_dir, plots):
         super().__init__(md)
         self.image_dir = image_dir
+        self.plots = plots  # png -> (suite, caption, data) for the figure notes; may be empty
 
     def run(self, root):
         self.figures(root)
+        for h in list(root.iter("h2")) + list(root.iter("h3")):
+            h.set("id", ("suite-" if h.tag == "h2" else "") + slug(text_of(h)))
+        self.wide_tables(root)
         parents = {child: parent for parent in root.iter() for child in parent}
         for img in list(root.iter("img")):
             self.embed(img, parents[img])
@@ -74,6 +87,19 @@ class SelfContained(Treeprocessor):
             following = children[k + 1] if k + 1 < len(children) else None
             if following is not None and following.tag == "p" and len(following) == 0 and text_of(following) == alt:
                 root.remove(following)
+            note = self.plots.get(p[0].get("src", ""))
+            if note is not None:
+                p.append(note())
+
+    def wide_tables(self, root):
+        """Each table in a scrolling box, so no table makes the page wider than the window."""
+        for parent in list(root.iter()):
+            for k, child in enumerate(list(parent)):
+                if child.tag == "table":
+                    box = etree.Element("div", {"class": "scroll"})
+                    parent.remove(child)
+                    box.append(child)
+                    parent.insert(k, box)
 
     def embed(self, img, parent):
         source = img.get("src", "")
@@ -105,9 +131,10 @@ class SelfContained(Treeprocessor):
 
 
 class ReportExtension(Extension):
-    def __init__(self, image_dir):
+    def __init__(self, image_dir, plots=None):
         super().__init__()
         self.image_dir = image_dir
+        self.plots = plots or {}
 
     def extendMarkdown(self, md):
         md.inlinePatterns.deregister("em_strong")
@@ -115,31 +142,55 @@ class ReportExtension(Extension):
         md.inlinePatterns.register(SimpleTagInlineProcessor(r"(\*{2})(.+?)\1", "strong"), "strong", 60)
         md.inlinePatterns.deregister("html")
         md.preprocessors.deregister("html_block")
-        md.treeprocessors.register(SelfContained(md, self.image_dir), "self_contained", 5)
+        md.treeprocessors.register(SelfContained(md, self.image_dir, self.plots), "self_contained", 5)
 
 
-def main(md_path, html_path, title):
-    with open(md_path, encoding="utf-8") as f:
-        text = f.read()
-    converter = markdown.Markdown(
-        extensions=["tables", "fenced_code", ReportExtension(os.path.dirname(os.path.abspath(md_path)))]
-    )
-    body = converter.convert(text)
-    page = (
-        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>'
+def convert(text, image_dir, plots=None):
+    converter = markdown.Markdown(extensions=["tables", "fenced_code", ReportExtension(image_dir, plots)])
+    return converter.convert(text)
+
+
+def page(title, style, body, script=""):
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        '<meta name="viewport" content="width=device-width, initial-scale=1"><title>'
         + html.escape(title)
         + "</title>\n<style>"
-        + CSS
+        + style
         + "</style></head><body>\n"
         + body
+        + ("\n<script>" + script + "</script>" if script else "")
         + "\n</body></html>\n"
     )
+
+
+def main(md_path, html_path, title, data_path=None):
+    image_dir = os.path.dirname(os.path.abspath(md_path))
+    if data_path is None:
+        with open(md_path, encoding="utf-8") as f:
+            text = f.read()
+        result = page(title, CSS, convert(text, image_dir))
+    else:
+        import report_page  # next to this script
+
+        with open(data_path, encoding="utf-8") as f:
+            data = json.load(f)
+        notes = report_page.figure_notes(data, image_dir)
+        body = (
+            convert(data["header_md"], image_dir)
+            + report_page.answers(data, image_dir)
+            + report_page.case_table(data)
+            + '<section id="sections">'
+            + convert(data["body_md"], image_dir, notes)
+            + "</section>"
+        )
+        result = page(title, CSS + report_page.CSS, body, report_page.SCRIPT)
     with open(html_path, "w", encoding="utf-8") as f:
-        f.write(page)
+        f.write(result)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
-        print("usage: report_html.py REPORT.md OUT.html TITLE", file=sys.stderr)
+    if len(sys.argv) not in (4, 5):
+        print("usage: report_html.py REPORT.md OUT.html TITLE [PAGE.json]", file=sys.stderr)
         sys.exit(2)
-    main(sys.argv[1], sys.argv[2], sys.argv[3])
+    main(*sys.argv[1:])

@@ -370,6 +370,7 @@ private:
       p.yLabel = "|k / k_ref - 1| (%)";
       p.logX = true;
       p.logY = true;
+      p.headline = !memory; // the answer: what each method's accuracy costs (report's first screen)
       std::vector<std::string> groups;
       for (const Run& r : runs) {
         const std::string g = r.method.fluid == "pnm" ? r.method.label() : "lbm " + r.method.boundary;

@@ -222,6 +222,7 @@ public:
       rel.xLabel = "Re (nominal)";
       rel.yLabel = "relative error";
       rel.logX = true;
+      rel.headline = true; // the answer: PNM against LBM as a function of Re (report's first screen)
       rel.series = {{"force_rel_error", reDone, fRel, {}, "linepoints"},
                     {"permeability_rel_error", reDone, kRel, {}, "linepoints"}};
       rel.caption = "Window-mean particle-fluid force and apparent permeability mu U_s / G, DEM-PNM relative "

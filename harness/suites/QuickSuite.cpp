@@ -3,6 +3,7 @@
 // registered suite except these two, in the mode asked for (--quick or full). Each part's cases,
 // plots and datasets are kept; its markdown goes under a "## <suite>" heading.
 #include "harness/Output.hpp"
+#include "harness/Progress.hpp"
 #include "harness/Report.hpp"
 #include "harness/suites/Suites.hpp"
 
@@ -15,6 +16,7 @@ namespace harness {
 SuiteResult runComposite(const std::string& name, const std::vector<std::string>& parts,
                          const SuiteContext& context) {
   std::vector<SuiteResult> results;
+  SuiteProgress* progress = SuiteProgress::current();
   for (const auto& part : parts) {
     const auto it = suiteRegistry().find(part);
     SuiteResult r;
@@ -23,7 +25,10 @@ SuiteResult runComposite(const std::string& name, const std::vector<std::string>
     try {
       if (it == suiteRegistry().end())
         throw std::runtime_error("no suite named \"" + part + "\" is registered");
-      std::cerr << "suite " << part << (context.quick ? " (quick)" : "") << " ...\n";
+      if (progress)
+        progress->partStarted(part, results.size(), parts.size());
+      if (!progress || !progress->terminal())
+        std::cerr << "suite " << part << (context.quick ? " (quick)" : "") << " ...\n";
       r = it->second()->run(context);
     } catch (const std::exception& e) {
       CaseResult failed;
@@ -35,6 +40,8 @@ SuiteResult runComposite(const std::string& name, const std::vector<std::string>
       r.markdown = "**The suite stopped with an error:** `" + std::string(e.what()) + "`\n";
       std::cerr << "error: suite " << part << ": " << e.what() << "\n";
     }
+    if (progress)
+      progress->partDone(r.cases.size());
     results.push_back(std::move(r));
   }
   return mergeSuiteResults(name, results);

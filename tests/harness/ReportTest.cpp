@@ -9,8 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -99,18 +101,21 @@ TEST(Report, WritesSelfContainedHtml) {
   const std::size_t end = html.find('"', at + uri.size());
   EXPECT_EQ(base64Decode(html.substr(at + uri.size(), end - at - uri.size())), slurp(dir / "test-plot.png"));
   EXPECT_NE(html.find("<figcaption>caption of the test plot</figcaption>"), std::string::npos);
-  EXPECT_EQ(occurrences(html, "caption of the test plot"), 2u)
-      << "alt and figcaption; the repeated line dropped";
+  // Section figure: alt + figcaption; first screen (the suite's only plot): alt + figcaption. The
+  // caption line report.md repeats under the image is dropped.
+  EXPECT_EQ(occurrences(html, "caption of the test plot"), 4u);
   EXPECT_NE(html.find("<em>[image absent.png missing]</em>"), std::string::npos);
   EXPECT_EQ(html.find("test-plot.png\""), std::string::npos) << "image referenced by file, not embedded";
   // No external resource of any kind.
-  EXPECT_FALSE(std::regex_search(html, std::regex(R"((src|href)\s*=\s*"(?!data:))")));
+  // No external resource of any kind: images are data: URIs, links are anchors in the page, the
+  // one script is inline.
+  EXPECT_FALSE(std::regex_search(html, std::regex(R"((src|href)\s*=\s*"(?!data:|#))")));
   EXPECT_EQ(html.find("<link"), std::string::npos);
-  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_FALSE(std::regex_search(html, std::regex(R"(<script[^>]*src)")));
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_EQ(html.find("@import"), std::string::npos);
-  EXPECT_NE(html.find("<td class=\"fail\">FAIL</td>"), std::string::npos);
+  EXPECT_NE(html.find("class=\"fail\">FAIL</td>"), std::string::npos);
   EXPECT_NE(html.find("case | with pipe"), std::string::npos);
   EXPECT_NE(html.find("<strong>bold</strong>"), std::string::npos);
   EXPECT_NE(html.find("<code>code</code>"), std::string::npos);
@@ -120,6 +125,9 @@ TEST(Report, WritesSelfContainedHtml) {
       << "report text must stay literal";
   EXPECT_EQ(html.find("<em>^2"), std::string::npos);
   EXPECT_NE(html.find("the data (<code>plot-data/test-plot.json</code>)"), std::string::npos);
+  EXPECT_NE(html.find("made by <code>porebench suite unit</code>"), std::string::npos)
+      << "plot note: the command";
+  EXPECT_NE(html.find("<summary>the data</summary>"), std::string::npos) << "plot note: the data, folded";
   EXPECT_NE(html.find("<title>porebench report: unit</title>"), std::string::npos);
   const std::string md = slurp(dir / "report.md");
   EXPECT_NE(md.find("0 pass"), std::string::npos);
@@ -163,6 +171,112 @@ TEST(Report, WithoutPythonMarkdownTheHtmlSaysWhyAndHoldsTheMarkdown) {
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
   fs::remove_all(dir);
+}
+
+harness::CaseResult scored(const std::string& name, std::optional<bool> pass, double relError) {
+  harness::CaseResult c;
+  c.name = name;
+  c.method = "pnm";
+  c.pass = pass;
+  if (!std::isnan(relError)) // NaN: the case has no error metric
+    c.metrics["rel_error"] = relError;
+  c.metrics["diag_a"] = 1.0;
+  return c;
+}
+
+// Two suites merged as `suite quick` does: the first screen has one verdict line per suite (counts,
+// the suite's headline or the generic worst/median error), the headline plots and the links; the
+// case table (filters, sortable heads, folded diagnostics) comes next; the sections after.
+TEST(Report, AnswersComeFirst) {
+  const fs::path dir = fs::temp_directory_path() / ("porebench_answers_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  harness::SuiteResult a;
+  a.suite = "alpha";
+  a.cases = {scored("a1", true, 0.1), scored("a2", true, -0.05), scored("a3", false, 0.3)};
+  a.markdown = "### Alpha section\n\ntext of alpha\n";
+  harness::PlotSpec first = spec();
+  first.name = "alpha-first";
+  first.caption = "alpha's first plot";
+  harness::PlotSpec second = spec();
+  second.name = "alpha-second";
+  second.caption = "alpha's headline plot";
+  second.headline = true;
+  a.plots = {harness::makePlot(first, dir), harness::makePlot(second, dir)};
+  ASSERT_FALSE(a.plots[1].png.empty()) << a.plots[1].caption;
+  EXPECT_TRUE(a.plots[1].headline);
+  harness::SuiteResult b;
+  b.suite = "beta";
+  b.cases = {scored("b1", std::nullopt, NAN)};
+  b.headline = "PNM within 5 % of LBM at Re <= 1";
+  b.markdown = "text of beta\n";
+  const harness::SuiteResult merged = harness::mergeSuiteResults("quick", {a, b});
+  ASSERT_EQ(merged.parts.size(), 2u);
+  EXPECT_EQ(merged.parts[1].caseBegin, 3u);
+  EXPECT_EQ(merged.parts[1].plotBegin, 2u);
+  harness::writeReport(merged, {dir, 1, true, "porebench suite quick"});
+
+  const std::string md = slurp(dir / "report.md");
+  EXPECT_NE(
+      md.find("- **alpha**: 2 passed, 1 failed, 0 informational — worst |rel error| 30 % (a3), median 10 % "
+              "of 3 compared cases"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- **beta**: 0 passed, 0 failed, 1 informational — PNM within 5 % of LBM at Re <= 1"),
+            std::string::npos);
+  const std::string html = slurp(dir / "report.html");
+  const std::size_t answers = html.find("id=\"answers\""), table = html.find("id=\"case-table\""),
+                    alpha = html.find("id=\"suite-alpha\""), beta = html.find("id=\"suite-beta\"");
+  ASSERT_NE(answers, std::string::npos);
+  EXPECT_LT(answers, table);
+  EXPECT_LT(table, alpha);
+  EXPECT_LT(alpha, beta);
+  EXPECT_NE(html.find("href=\"#suite-alpha\""), std::string::npos);
+  EXPECT_NE(html.find("PNM within 5 % of LBM at Re &lt;= 1"), std::string::npos);
+  EXPECT_NE(html.find("failed: a3"), std::string::npos);
+  // The headline plot, not the first one, is on the first screen.
+  const std::string firstScreen = html.substr(answers, table - answers);
+  EXPECT_NE(firstScreen.find("alpha&#x27;s headline plot"), std::string::npos) << firstScreen.substr(0, 2000);
+  EXPECT_EQ(firstScreen.find("alpha&#x27;s first plot"), std::string::npos);
+  // The table: filters, sortable heads, one folded <details> per case, fixed layout.
+  for (const char* id : {"id=\"f-suite\"", "id=\"f-method\"", "id=\"f-result\"", "id=\"f-text\""})
+    EXPECT_NE(html.find(id), std::string::npos) << id;
+  EXPECT_EQ(occurrences(html, "<details><summary>"), 4u);
+  EXPECT_NE(html.find("<dt>diag_a</dt>"), std::string::npos);
+  EXPECT_NE(html.find("table-layout:fixed"), std::string::npos);
+  EXPECT_NE(html.find("rel_error = 0.3"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Report, GenericHeadlineNamesTheWorstCase) {
+  const std::vector<harness::CaseResult> cases = {scored("x", true, 0.02), scored("y", false, -0.5),
+                                                  scored("z", std::nullopt, NAN)};
+  EXPECT_EQ(harness::genericHeadline(cases, 0, 3),
+            "worst |rel error| 50 % (y), median 26 % of 2 compared cases");
+  EXPECT_EQ(harness::genericHeadline(cases, 2, 3), "");
+  harness::CaseResult other;
+  other.metrics["force_rel_error"] = 0.1;
+  other.metrics["other"] = 1.0;
+  EXPECT_EQ(harness::errorMetricKey(other), "force_rel_error");
+}
+
+TEST(Report, MergingCompositesKeepsEverySuite) {
+  harness::SuiteResult a, b, c;
+  a.suite = "a";
+  a.cases = {scored("a1", true, 0.0)};
+  b.suite = "b";
+  b.cases = {scored("b1", true, 0.0), scored("b2", true, 0.0)};
+  c.suite = "c";
+  c.cases = {scored("c1", false, 0.0)};
+  const harness::SuiteResult inner = harness::mergeSuiteResults("inner", {a, b});
+  const harness::SuiteResult outer = harness::mergeSuiteResults("outer", {c, inner});
+  const auto verdicts = harness::suiteVerdicts(outer);
+  ASSERT_EQ(verdicts.size(), 3u);
+  EXPECT_EQ(verdicts[0].suite, "c");
+  EXPECT_EQ(verdicts[2].suite, "b");
+  EXPECT_EQ(verdicts[2].caseBegin, 2u);
+  EXPECT_EQ(verdicts[2].passed, 2u);
+  EXPECT_EQ(verdicts[0].failedCases, std::vector<std::string>{"c1"});
 }
 
 } // namespace

@@ -1,0 +1,237 @@
+"""The answer-first parts of report.html, imported by report_html.py (harness/Report.hpp).
+
+From PAGE.json (harness/Report.cpp pageData):
+- answers(): per suite one verdict line (passed / failed / informational, the headline figure, a
+  link to the suite's section, the first failed cases) and the suite's headline plots, small, in a
+  grid, so the first screen holds the answers;
+- case_table(): every case in one table with a fixed layout (nothing wider than the page),
+  filterable by suite, method, result and free text, sortable by clicking a column head (SCRIPT,
+  inline), each case's metrics, parameters, effects and reference source folded in <details>;
+- figure_notes(): under each plot of the sections, its suite, the command that made it and the data
+  behind it (plot-data/<name>.json) as a folded table, so the figure can be read without the file.
+Everything is escaped; images are embedded as data: URIs; nothing is loaded from elsewhere.
+"""
+import base64
+import html
+import json
+import math
+import os
+import xml.etree.ElementTree as etree
+
+CSS = """
+.answers{margin:.5rem 0 1rem}.verdict{display:flex;flex-wrap:wrap;gap:.4rem;align-items:baseline;padding:.35rem .5rem;border-left:4px solid #8a99a8;background:#f6f8fa;margin:.3rem 0}
+.verdict.failed{border-left-color:#b3261e}.verdict.passed{border-left-color:#17692e}.verdict .suite{font-weight:700;min-width:9rem}
+.badge{border-radius:.6rem;padding:0 .45rem;font-size:.85rem;font-weight:600}.badge.pass{background:#dcefe1;color:#17692e}.badge.fail{background:#f7dcda;color:#b3261e}.badge.info{background:#e8ecf0;color:#4a5866}
+.verdict .headline{flex:1 1 20rem}.verdict .failedcases{flex-basis:100%;font-size:.85rem;color:#6b3a36;overflow-wrap:anywhere}
+.headline-plots{display:grid;grid-template-columns:repeat(auto-fill,minmax(18rem,1fr));gap:.6rem;margin:.6rem 0}
+.headline-plots figure{margin:0}.headline-plots figcaption{font-size:.8rem}
+.filters{display:flex;flex-wrap:wrap;gap:.5rem;margin:.5rem 0}.filters label{font-size:.9rem}
+table.cases{table-layout:fixed;width:100%;font-size:.85rem}table.cases td,table.cases th{overflow-wrap:anywhere}
+table.cases th{cursor:pointer;user-select:none}table.cases th[aria-sort=ascending]::after{content:" \\25B2"}table.cases th[aria-sort=descending]::after{content:" \\25BC"}
+table.cases details summary{cursor:pointer}table.cases dl{display:grid;grid-template-columns:minmax(0,1fr) minmax(0,1fr);gap:0 .6rem;margin:.3rem 0}
+table.cases dt{color:#4a5866}table.cases dd{margin:0}.scroll{max-width:100%;overflow-x:auto}
+.plotmeta{font-size:.8rem;color:#4a5866;overflow-wrap:anywhere}.plotdata pre{max-height:16rem;overflow:auto;font-size:.75rem}
+nav.toc{font-size:.9rem;margin:.3rem 0}nav.toc a{margin-right:.8rem}"""
+
+SCRIPT = r"""
+(function () {
+  var table = document.getElementById("cases");
+  if (!table) return;
+  var body = table.tBodies[0];
+  var rows = Array.prototype.slice.call(body.rows);
+  var controls = ["f-suite", "f-method", "f-result"].map(function (id) { return document.getElementById(id); });
+  var text = document.getElementById("f-text");
+  var shown = document.getElementById("f-count");
+  function filter() {
+    var want = controls.map(function (c) { return c.value; });
+    var needle = text.value.toLowerCase();
+    var n = 0;
+    rows.forEach(function (r) {
+      var ok = (!want[0] || r.dataset.suite === want[0]) && (!want[1] || r.dataset.method === want[1]) &&
+               (!want[2] || r.dataset.result === want[2]) && (!needle || r.textContent.toLowerCase().indexOf(needle) >= 0);
+      r.hidden = !ok;
+      if (ok) n++;
+    });
+    shown.textContent = n + " of " + rows.length + " cases";
+  }
+  controls.concat([text]).forEach(function (c) { c.addEventListener("input", filter); });
+  Array.prototype.forEach.call(table.tHead.rows[0].cells, function (th, column) {
+    th.addEventListener("click", function () {
+      var ascending = th.getAttribute("aria-sort") !== "ascending";
+      Array.prototype.forEach.call(table.tHead.rows[0].cells, function (h) { h.removeAttribute("aria-sort"); });
+      th.setAttribute("aria-sort", ascending ? "ascending" : "descending");
+      var numeric = th.dataset.type === "number";
+      rows.sort(function (a, b) {
+        var x = a.cells[column].dataset.key, y = b.cells[column].dataset.key;
+        var c;
+        if (numeric) {
+          var fx = x === "" ? Infinity : parseFloat(x), fy = y === "" ? Infinity : parseFloat(y);
+          c = fx < fy ? -1 : fx > fy ? 1 : 0;
+        } else c = x.localeCompare(y);
+        return ascending ? c : -c;
+      });
+      rows.forEach(function (r) { body.appendChild(r); });
+    });
+  });
+  filter();
+})();
+"""
+
+
+def esc(text):
+    return html.escape(str(text), quote=True)
+
+
+def number(value):
+    if value is None:
+        return "—"
+    if isinstance(value, str):
+        return value
+    return f"{value:.4g}"
+
+
+def slug(text):
+    return "".join(c if c.isalnum() else "-" for c in text.lower()).strip("-")
+
+
+def data_uri(image_dir, png):
+    path = os.path.join(image_dir, png)
+    if not png or not os.path.isfile(path):
+        return None
+    with open(path, "rb") as f:
+        return "data:image/png;base64," + base64.b64encode(f.read()).decode("ascii")
+
+
+def answers(data, image_dir):
+    out = ['<section id="answers"><h2 id="answers-heading">Answers</h2><div class="answers">']
+    for s in data["suites"]:
+        kind = "failed" if s["failed"] else ("passed" if s["passed"] else "informational")
+        out.append(f'<div class="verdict {kind}"><a class="suite" href="#suite-{slug(s["suite"])}">{esc(s["suite"])}</a>')
+        out.append(f'<span class="badge pass">{s["passed"]} passed</span>')
+        out.append(f'<span class="badge fail">{s["failed"]} failed</span>')
+        out.append(f'<span class="badge info">{s["informational"]} informational</span>')
+        out.append(f'<span class="headline">{esc(s["headline"])}</span>')
+        if s["failed_cases"]:
+            first = ", ".join(s["failed_cases"][:4])
+            more = f" and {len(s['failed_cases']) - 4} more" if len(s["failed_cases"]) > 4 else ""
+            out.append(f'<span class="failedcases">failed: {esc(first)}{esc(more)}</span>')
+        out.append("</div>")
+    out.append("</div>")
+    figures = []
+    for s in data["suites"]:
+        for k in s["headline_plots"]:
+            plot = data["plots"][k]
+            uri = data_uri(image_dir, plot["png"])
+            if uri:
+                figures.append(
+                    f'<figure><a href="#suite-{slug(plot["suite"])}"><img src="{uri}" alt="{esc(plot["caption"])}"></a>'
+                    f'<figcaption>{esc(plot["suite"])}: {esc(plot["caption"])}</figcaption></figure>'
+                )
+    if figures:
+        out.append('<div class="headline-plots">' + "".join(figures) + "</div>")
+    links = "".join(f'<a href="#suite-{slug(s["suite"])}">{esc(s["suite"])}</a>' for s in data["suites"])
+    out.append(f'<nav class="toc">Sections: <a href="#case-table">all cases</a>{links}</nav></section>')
+    return "".join(out)
+
+
+def options(values, label, ident):
+    items = "".join(f'<option value="{esc(v)}">{esc(v)}</option>' for v in sorted(set(values)))
+    return f'<label>{label} <select id="{ident}"><option value="">all</option>{items}</select></label>'
+
+
+def folded(case):
+    parts = []
+    for title, values in (("metrics", case["metrics"]), ("parameters", case["params"])):
+        if values:
+            items = "".join(f"<dt>{esc(k)}</dt><dd>{esc(number(v))}</dd>" for k, v in values.items())
+            parts.append(f"<p><strong>{title}</strong></p><dl>{items}</dl>")
+    if case["effects"]:
+        parts.append("<p><strong>effects</strong>: " + esc(", ".join(case["effects"])) + "</p>")
+    if case["source"]:
+        parts.append("<p><strong>reference</strong>: " + esc(case["source"]) + "</p>")
+    return f'<details><summary>{esc(case["name"])}</summary>{"".join(parts)}</details>'
+
+
+def key(value):
+    return "" if value is None or isinstance(value, str) else repr(float(value))
+
+
+def case_table(data):
+    cases = data["cases"]
+    head = (
+        '<section id="case-table"><h2>Cases</h2><div class="filters">'
+        + options([c["suite"] for c in cases], "suite", "f-suite")
+        + options([c["method"] for c in cases], "method", "f-method")
+        + options([c["result"] for c in cases], "result", "f-result")
+        + '<label>text <input id="f-text" type="search" placeholder="case, metric, source"></label>'
+        + '<span id="f-count"></span></div>'
+        + '<table class="cases" id="cases"><colgroup><col style="width:10%"><col style="width:30%"><col style="width:8%">'
+        + '<col style="width:8%"><col style="width:16%"><col style="width:10%"><col style="width:9%"><col style="width:9%">'
+        + "</colgroup><thead><tr><th>suite</th><th>case</th><th>method</th><th>result</th>"
+        + '<th data-type="number">error</th><th data-type="number">reference</th><th data-type="number">tolerance</th>'
+        + '<th data-type="number">wall (s)</th></tr></thead><tbody>'
+    )
+    rows = []
+    for c in cases:
+        error = "—" if c["error"] is None else f'{esc(c["error_key"])} = {number(c["error"])}'
+        cls = {"PASS": "pass", "FAIL": "fail"}.get(c["result"], "")
+        rows.append(
+            f'<tr data-suite="{esc(c["suite"])}" data-method="{esc(c["method"])}" data-result="{esc(c["result"])}">'
+            f'<td data-key="{esc(c["suite"])}">{esc(c["suite"])}</td>'
+            f'<td data-key="{esc(c["name"])}">{folded(c)}</td>'
+            f'<td data-key="{esc(c["method"])}">{esc(c["method"])}</td>'
+            f'<td data-key="{esc(c["result"])}" class="{cls}">{esc(c["result"])}</td>'
+            f'<td data-key="{key(None if c["error"] is None else abs(c["error"]))}">{error}</td>'
+            f'<td data-key="{key(c["reference"])}">{number(c["reference"])}</td>'
+            f'<td data-key="{key(c["tolerance"])}">{number(c["tolerance"])}</td>'
+            f'<td data-key="{key(c["wall_s"])}">{number(c["wall_s"])}</td></tr>'
+        )
+    return head + "".join(rows) + "</tbody></table></section>"
+
+
+def data_table(path):
+    """The plot's series as CSV text (x, y[, y_error] per series), from plot-data/<name>.json."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            spec = json.load(f)
+    except (OSError, ValueError):
+        return None
+    lines = [f"# x: {spec.get('x_label', '')}; y: {spec.get('y_label', '')}"]
+    for s in spec.get("series", []) + ([spec["highlight"]] if spec.get("highlight") else []):
+        lines.append(f"# series: {s.get('label', '')}")
+        errors = s.get("y_error") or []
+        for k, (x, y) in enumerate(zip(s["x"], s["y"])):
+            row = [x, y] + ([errors[k]] if errors else [])
+            lines.append(",".join("nan" if v is None or (isinstance(v, float) and math.isnan(v)) else repr(v) for v in row))
+    for line in spec.get("lines", []):
+        band = f" +- {line['band']!r}" if line.get("band") else ""
+        lines.append(f"# {'vertical' if line['vertical'] else 'horizontal'} line {line.get('label', '')}: {line['value']!r}{band}")
+    return "\n".join(lines)
+
+
+def figure_notes(data, image_dir):
+    """png -> a function making the element placed under that figure in the sections."""
+    notes = {}
+    for plot in data["plots"]:
+        def make(plot=plot):
+            note = etree.Element("div", {"class": "plotmeta"})
+            note.text = f"suite {plot['suite']} · made by "
+            code = etree.SubElement(note, "code")
+            code.text = data["command"]
+            code.tail = ""
+            if plot["data"]:
+                code.tail = " · data: "
+                path = etree.SubElement(note, "code")
+                path.text = plot["data"]
+                table = data_table(os.path.join(image_dir, plot["data"]))
+                if table is not None:
+                    details = etree.SubElement(note, "details", {"class": "plotdata"})
+                    summary = etree.SubElement(details, "summary")
+                    summary.text = "the data"
+                    pre = etree.SubElement(details, "pre")
+                    pre.text = table
+            return note
+
+        if plot["png"]:
+            notes[plot["png"]] = make
+    return notes
