@@ -1,7 +1,7 @@
 // OutputViews: the ParaView views `porebench run` writes next to result.xdmf at every output
 // sample ([output] views = true): contacts.xdmf (force chains, OutputContacts.hpp) always,
 // network.xdmf (OutputNetwork.hpp) when the fluid model is the pore network, lattice.xdmf
-// (OutputLattice.hpp, every node up to kMaxLatticeViewNodes, else every stride-th) when it is the
+// (OutputLattice.hpp, every node up to kMaxLatticeViewNodes, else every k-th node per axis) when it is the
 // lattice Boltzmann model. The fluid views start at the first sample after the model's first
 // exchange (the network does not exist before it).
 #pragma once
@@ -16,7 +16,8 @@
 
 namespace harness {
 
-inline constexpr long long kMaxLatticeViewNodes = 1000000;
+// About 56 bytes a node (velocity, density, pressure, flag, owner as doubles): 11 MB a sample.
+inline constexpr long long kMaxLatticeViewNodes = 200000;
 
 class RunViews {
 public:

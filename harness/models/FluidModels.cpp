@@ -146,8 +146,9 @@ dem::PermeabilityResult lbmPermeability(const dem::PermeabilityProblem& problem,
   return lbm::computePermeability(problem, o);
 }
 
-// Views of the steady lattice: every node up to kLatticeViewNodes, else every stride-th node.
-constexpr double kLatticeViewNodes = 4.0e6;
+// Views of the steady lattice: every node up to kLatticeViewNodes (about 56 bytes a node: 56 MB),
+// else every k-th node per axis.
+constexpr double kLatticeViewNodes = 1.0e6;
 
 dem::PermeabilityResult lbmPermeabilityViews(const dem::PermeabilityProblem& problem, const std::any& options,
                                              int threads, const std::filesystem::path& dir) {

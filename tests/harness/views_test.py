@@ -13,7 +13,9 @@ with ElementTree:
   nodes match the JSON's porosity and Q / A (1 cell of the flag staircase: 0.02; 2 %);
 - `porebench run cases/dem/two_spheres.toml`: contacts.xdmf/.h5 -- a segment per contact, its
   length 2R - delta and its force (4/3) E* sqrt(R*) delta^{3/2} (Hertz, reference/hertz);
-- `porebench run cases/fluid/pnm_fixed_bed.toml`: network.xdmf at every output sample, times rising.
+- `porebench run cases/fluid/pnm_fixed_bed.toml`: network.xdmf at every output sample, times rising;
+- `porebench run cases/fluid/lbm_sphere_array.toml` (6 fluid steps): lattice.xdmf at every sample,
+  u = 0 in particle nodes, the body force drives the fluid along +z.
 Every XDMF DataItem must name an existing dataset of the declared dimensions (what ParaView's
 Xdmf3 reader needs). Where ParaView's Python (paraview.simple) is installed, each index is also
 opened with it and must give a non-empty dataset. Exit 77 (ctest SKIP) when h5py is missing.
@@ -204,12 +206,27 @@ def coupled_case(exe, source, work):
     check(os.path.exists(os.path.join(out, "contacts.xdmf")), "contacts.xdmf of the coupled run")
 
 
+def coupled_lattice_case(exe, source, work):
+    out = os.path.join(work, "array")
+    run([exe, "run", os.path.join(source, "cases/fluid/lbm_sphere_array.toml"), "--set", "run.duration=0.01",
+         "--set", "output.interval=0.005", "--out", out])
+    grids = xdmf_items(os.path.join(out, "lattice.xdmf"))
+    check(len(grids) >= 3 and [g["time"] for g in grids] == sorted(g["time"] for g in grids),
+          f"lattice.xdmf of the coupled run: {len(grids)} steps in time order")
+    with h5py.File(os.path.join(out, "lattice.h5"), "r") as f:
+        last = f[f"step_{len(grids) - 1:06d}"]
+        flag, velocity = last["flag"][()], last["velocity"][()]
+    check((flag == 1).any() and np.abs(velocity[flag == 1]).max() == 0.0, "coupled lattice: u = 0 in particles")
+    check(velocity[flag == 0][:, 2].mean() > 0.0, "coupled lattice: the body force drives the fluid along +z")
+
+
 def main(exe, source, work):
     os.makedirs(work, exist_ok=True)
     packing, box = network_case(exe, work)
     lattice_case(exe, work, packing, box)
     contact_case(exe, source, work)
     coupled_case(exe, source, work)
+    coupled_lattice_case(exe, source, work)
     if FAILURES:
         print(f"{len(FAILURES)} check(s) failed")
         sys.exit(1)
