@@ -24,6 +24,8 @@ Json seriesToJson(const PlotSeries& s) {
     throw std::invalid_argument("plot series \"" + s.label + "\": x and y differ in length");
   if (!s.yError.empty() && s.yError.size() != s.y.size())
     throw std::invalid_argument("plot series \"" + s.label + "\": yError and y differ in length");
+  if (!s.yBand.empty() && s.yBand.size() != s.y.size())
+    throw std::invalid_argument("plot series \"" + s.label + "\": yBand and y differ in length");
   Json j = Json::object();
   j["label"] = s.label;
   j["style"] = s.style;
@@ -31,6 +33,8 @@ Json seriesToJson(const PlotSeries& s) {
   j["y"] = s.y;
   if (!s.yError.empty())
     j["y_error"] = s.yError;
+  if (!s.yBand.empty())
+    j["y_band"] = s.yBand;
   return j;
 }
 

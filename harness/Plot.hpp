@@ -26,6 +26,9 @@ struct PlotSeries {
   std::vector<double> x, y;
   std::vector<double> yError; // optional error bars (same size as y)
   std::string style = "line"; // "line", "scatter", "linepoints", "step", "dashed"
+  // Optional tolerance band of a reference curve: half-width at each point (same size as y, same
+  // units), drawn shaded in the series' colour.
+  std::vector<double> yBand;
 };
 
 // A horizontal or vertical reference line (a target, a tolerance band edge, a limit).

@@ -2,13 +2,15 @@
 """Line/scatter plot for porebench reports, in the one style of every report plot: xy.py SPEC.json OUT.png.
 
 SPEC.json is written by harness::makePlot (harness/Plot.hpp): title, x_label, y_label, log_x,
-log_y, series [{label, style, x, y, y_error?}], lines [{value, vertical, label, band?}], highlight.
+log_y, series [{label, style, x, y, y_error?, y_band?}], lines [{value, vertical, label, band?}],
+highlight.
 The style:
 - one cycle of (colour, dash pattern, marker) runs over the series, then the reference lines
   (the highlight is black stars, a colour the cycle leaves out), so no two things drawn share a colour and a plot stays
   readable in grey scale (the dash patterns differ too);
 - a line with `band` > 0 is a reference with its tolerance: the line plus a shaded band
-  value +- band in the line's colour, labelled "(+- band)";
+  value +- band in the line's colour, labelled "(+- band)"; a series with `y_band` (a reference
+  curve) gets the shaded band y +- y_band in its colour, labelled "+- tolerance";
 - every axis carries a unit: a label without "(...)" or "[...]" names a dimensionless quantity and
   gets " (-)".
 Exit status 3 means matplotlib is missing. The PNG is written to a temporary name and renamed.
@@ -68,6 +70,11 @@ def draw_series(ax, s, k):
         kw.update(linestyle=dash, drawstyle="steps-mid")
     else:
         kw.update(linestyle=dash)
+    if s.get("y_band"):
+        rows = [(a, b, w) for a, b, w in zip(s["x"], s["y"], s["y_band"]) if None not in (a, b, w)]
+        label = f"{s['label']} \u00b1 tolerance" if s["label"] else None
+        ax.fill_between([r[0] for r in rows], [r[1] - r[2] for r in rows], [r[1] + r[2] for r in rows],
+                        color=colour, alpha=0.15, linewidth=0, label=label)
     if s.get("y_error"):
         kw.pop("drawstyle", None)
         ax.errorbar(s["x"], s["y"], yerr=s["y_error"], capsize=3, **kw)

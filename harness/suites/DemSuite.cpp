@@ -235,7 +235,7 @@ private:
     plot.title = fmt::format("Head-on restitution, two {:g} mm spheres at {:g} m/s", 2e3 * p.radius, speed);
     plot.xLabel = "set restitution e (-)";
     plot.yLabel = "measured restitution (-)";
-    plot.series = {{"set = measured", {0.0, 1.0}, {0.0, 1.0}, {}, "dashed"},
+    plot.series = {{"set = measured", {0.0, 1.0}, {0.0, 1.0}, {}, "dashed", {0.0, w.restitutionTolerance}},
                    {"RK4 of the same contact law", targets, modelRk4, {}, "linepoints"},
                    {"porebench DEM", targets, measured, {}, "scatter"}};
     plot.caption = fmt::format("Measured against set restitution (pair collisions, dt = t_c/{:g}). Pass: "
@@ -307,8 +307,11 @@ private:
     plot.xLabel = "impact speed (m/s)";
     plot.yLabel = "contact duration (s)";
     plot.logX = plot.logY = true;
+    std::vector<double> band;
+    for (double t : expected)
+      band.push_back(w.durationTolerance * t);
     plot.series = {
-        {"Hertz (Johnson 1985)", speeds, expected, {}, "line"},
+        {"Hertz (Johnson 1985)", speeds, expected, {}, "line", band},
         {fmt::format("porebench DEM (dt = t_c/{:g})", w.durationSteps), speeds, measured, {}, "scatter"}};
     plot.caption = fmt::format(
         "Contact duration against impact speed; the Hertz law falls as v^(-1/5). Pass: within {:g} %.",

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The one plot style (harness/plots/xy.py): plot_style_test.py PLOTS_DIR WORK_DIR.
 
-Draws a spec with 9 series (every style), a highlight and 3 reference lines, one with a
-tolerance band, and checks the figure matplotlib built: no two drawn lines share a colour, the
+Draws a spec with 9 series (every style; the first a reference curve with a tolerance band), a
+highlight and 3 reference lines, one with a tolerance band, and checks the figure matplotlib built: no two drawn lines share a colour, the
 series differ in dash pattern or marker from their neighbours, the band is a shaded span of
 +- band around its line, and both axes carry a unit ("(-)" added to the dimensionless label).
 Exit 77 (ctest SKIP) without matplotlib.
@@ -36,6 +36,7 @@ def main(plots_dir, work):
                   {"value": 2.5, "vertical": True, "label": "limit"}],
         "highlight": {"label": "front", "style": "line", "x": [1, 2], "y": [0.5, 0.6]},
     }
+    spec["series"][0]["y_band"] = [0.1, 0.2, 0.3]  # a reference curve with its tolerance
     path = os.path.join(work, "style.json")
     with open(path, "w") as f:
         json.dump(spec, f)
@@ -60,6 +61,15 @@ def main(plots_dir, work):
         failures.append(f"expected one band 0.9..1.1 around the Ergun line, found {len(bands)} of {len(ax.patches)} patches")
     elif to_hex(bands[0].get_facecolor()) != colours[10]:
         failures.append("the band is not in its line's colour")
+    fills = [c for c in ax.collections if type(c).__name__ in ("PolyCollection", "FillBetweenPolyCollection")]
+    if len(fills) != 1:
+        failures.append(f"expected one tolerance band around series 0, found {len(fills)}")
+    else:
+        ys = fills[0].get_paths()[0].vertices[:, 1]
+        if abs(ys.min() - (-0.1)) > 1e-12 or abs(ys.max() - 2.3) > 1e-12:
+            failures.append(f"series band spans {ys.min()}..{ys.max()}, expected -0.1..2.3")
+        elif to_hex(fills[0].get_facecolor()[0]) != colours[0]:
+            failures.append("the series band is not in its series' colour")
     if ax.get_xlabel() != "Re (-)":
         failures.append(f"x label {ax.get_xlabel()!r}: the dimensionless label gets (-)")
     if ax.get_ylabel() != "k / d^2 (-)":
