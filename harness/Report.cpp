@@ -59,10 +59,26 @@ std::string errorMetricKey(const CaseResult& c) {
   return "";
 }
 
-std::string genericHeadline(const std::vector<CaseResult>& cases, std::size_t begin, std::size_t end) {
+namespace {
+
+struct ErrorSummary {
   std::vector<double> errors;
   double worst = -1.0;
   std::string worstCase;
+};
+
+std::string describe(ErrorSummary& e) {
+  std::sort(e.errors.begin(), e.errors.end());
+  const std::size_t n = e.errors.size();
+  const double median = n % 2 ? e.errors[n / 2] : 0.5 * (e.errors[n / 2 - 1] + e.errors[n / 2]);
+  return fmt::format("worst |rel error| {:.3g} % ({}), median {:.3g} % of {} compared case{}",
+                     100.0 * e.worst, e.worstCase, 100.0 * median, n, n == 1 ? "" : "s");
+}
+
+} // namespace
+
+std::string genericHeadline(const std::vector<CaseResult>& cases, std::size_t begin, std::size_t end) {
+  std::vector<std::pair<std::string, ErrorSummary>> byMethod; // in order of first appearance
   for (std::size_t k = begin; k < end && k < cases.size(); ++k) {
     const std::string key = errorMetricKey(cases[k]);
     if (key.empty())
@@ -70,19 +86,22 @@ std::string genericHeadline(const std::vector<CaseResult>& cases, std::size_t be
     const double e = std::abs(cases[k].metrics.at(key));
     if (!std::isfinite(e))
       continue;
-    errors.push_back(e);
-    if (e > worst) {
-      worst = e;
-      worstCase = cases[k].name;
+    auto it = std::find_if(byMethod.begin(), byMethod.end(),
+                           [&](const auto& m) { return m.first == cases[k].method; });
+    if (it == byMethod.end())
+      it = byMethod.insert(byMethod.end(), {cases[k].method, ErrorSummary{}});
+    it->second.errors.push_back(e);
+    if (e > it->second.worst) {
+      it->second.worst = e;
+      it->second.worstCase = cases[k].name;
     }
   }
-  if (errors.empty())
-    return "";
-  std::sort(errors.begin(), errors.end());
-  const std::size_t n = errors.size();
-  const double median = n % 2 ? errors[n / 2] : 0.5 * (errors[n / 2 - 1] + errors[n / 2]);
-  return fmt::format("worst |rel error| {:.3g} % ({}), median {:.3g} % of {} compared case{}", 100.0 * worst,
-                     worstCase, 100.0 * median, n, n == 1 ? "" : "s");
+  if (byMethod.size() == 1)
+    return describe(byMethod.front().second);
+  std::string out;
+  for (auto& [method, summary] : byMethod)
+    out += (out.empty() ? "" : "; ") + method + ": " + describe(summary);
+  return out;
 }
 
 std::vector<SuiteVerdict> suiteVerdicts(const SuiteResult& r) {

@@ -23,7 +23,8 @@
 // Verdict line: "<suite>: P passed, F failed, I informational - <headline>". The headline is the
 // suite's SuiteResult::headline; without one, it is generic over the suite's metrics: of the cases
 // with a metric named rel_error or ending in _rel_error (the first such key), the largest |value|
-// with its case and the median, as per cent ("worst |rel error| 31 % (bed_x), median 4 % of 12").
+// with its case and the median, as per cent ("worst |rel error| 31 % (bed_x), median 4 % of 12
+// compared cases"), per method ("pnm: worst ...; lbm: worst ...") when the cases have several.
 // All files are written atomically. Suites' markdown: # headings, | tables |, - lists, ```
 // fenced code, paragraphs, `code`, **bold** (a single * is literal), ![alt](file.png) images.
 #pragma once

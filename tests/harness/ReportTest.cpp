@@ -254,6 +254,11 @@ TEST(Report, GenericHeadlineNamesTheWorstCase) {
   EXPECT_EQ(harness::genericHeadline(cases, 0, 3),
             "worst |rel error| 50 % (y), median 26 % of 2 compared cases");
   EXPECT_EQ(harness::genericHeadline(cases, 2, 3), "");
+  std::vector<harness::CaseResult> mixed = cases;
+  mixed[1].method = "lbm";
+  EXPECT_EQ(harness::genericHeadline(mixed, 0, 3),
+            "pnm: worst |rel error| 2 % (x), median 2 % of 1 compared case; "
+            "lbm: worst |rel error| 50 % (y), median 50 % of 1 compared case");
   harness::CaseResult other;
   other.metrics["force_rel_error"] = 0.1;
   other.metrics["other"] = 1.0;
