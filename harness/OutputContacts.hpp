@@ -1,12 +1,12 @@
 // OutputContacts: contact force chains as a line mesh for ParaView (harness/OutputMesh.hpp), one
 // segment per contact of dem::Simulation::contacts() (dem/ContactView.hpp).
-//   points: the particle centres and wall contact points the segments join; particle (scene
-//           index, -1 for a wall point)
+//   points: two per segment (a particle centre and its partner's centre or the contact point on
+//           the wall), with particle (scene index, -1 for a wall point)
 //   lines:  normal_force (N, the elastic Hertz part (4/3) E* sqrt(R*) delta^{3/2}; the damping
 //           part is left out, so a resting chain reads the same at every step), overlap (m),
 //           wall (1 for a particle-wall contact, else 0)
 // A pair across a periodic face joins the particle to the image of its partner, so no segment
-// spans the box; that image is its own point.
+// spans the box.
 //
 // For other suites: ContactViewSeries chains(dir, "contacts"); chains.add(simulation) at each
 // output step; chains.finish().
