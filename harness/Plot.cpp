@@ -24,6 +24,8 @@ Json seriesToJson(const PlotSeries& s) {
     throw std::invalid_argument("plot series \"" + s.label + "\": x and y differ in length");
   if (!s.yError.empty() && s.yError.size() != s.y.size())
     throw std::invalid_argument("plot series \"" + s.label + "\": yError and y differ in length");
+  if (!s.yBand.empty() && s.yBand.size() != s.y.size())
+    throw std::invalid_argument("plot series \"" + s.label + "\": yBand and y differ in length");
   Json j = Json::object();
   j["label"] = s.label;
   j["style"] = s.style;
@@ -31,6 +33,8 @@ Json seriesToJson(const PlotSeries& s) {
   j["y"] = s.y;
   if (!s.yError.empty())
     j["y_error"] = s.yError;
+  if (!s.yBand.empty())
+    j["y_band"] = s.yBand;
   return j;
 }
 
@@ -61,6 +65,8 @@ Json plotSpecToJson(const PlotSpec& spec) {
     line["value"] = l.value;
     line["vertical"] = l.vertical;
     line["label"] = l.label;
+    if (l.band > 0.0)
+      line["band"] = l.band;
     lines.push_back(line);
   }
   j["lines"] = lines;
@@ -132,9 +138,11 @@ Plot makePlot(const PlotSpec& spec, const fs::path& outDir) {
     std::cerr << "warning: plot " << spec.name << " not drawn: " << error << "\n";
     return Plot{{},
                 "Plot \"" + spec.title + "\" was not drawn: " + error + " (data: plot-data/" + spec.name +
-                    ".json)"};
+                    ".json)",
+                "plot-data/" + spec.name + ".json",
+                spec.headline};
   }
-  return Plot{spec.name + ".png", spec.caption};
+  return Plot{spec.name + ".png", spec.caption, "plot-data/" + spec.name + ".json", spec.headline};
 }
 
 } // namespace harness
