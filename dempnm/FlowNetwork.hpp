@@ -59,7 +59,7 @@ public:
   // Per facet, pore[0] -> pore[1], m^3/s: its window's flux shared by fluid area.
   const std::vector<double>& throatFlux() const { return flux_; }
   const MergedNetwork& merged() const { return merged_; }
-  const std::vector<ThroatLaw>& lawPerThroat() const { return laws_; } // conductance g per throat
+  const std::vector<ThroatLaw>& lawPerWindow() const { return laws_; } // conductance g per window
 
   const Tessellation& tessellation() const { return tess_; }
   const NetworkGeometry& geometry() const { return geom_; }

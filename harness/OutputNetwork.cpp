@@ -15,9 +15,13 @@ LineMesh networkMesh(const dempnm::FlowNetwork& net, const dem::Box& box, const 
   const dempnm::NetworkGeometry& geom = net.geometry();
   const std::vector<double>& pressure = net.porePressure();
   const std::vector<double>& flux = net.throatFlux();
-  const std::vector<dempnm::ThroatLaw>& laws = net.lawPerThroat();
+  // Laws are per window of the merged network (dempnm/PoreMerge.hpp): a facet shows its window's
+  // conductance, 0 for a facet inside one merged pore.
+  const std::vector<dempnm::ThroatLaw>& laws = net.lawPerWindow();
+  const dempnm::MergedNetwork& merged = net.merged();
   const std::size_t np = tess.pores.size(), nt = tess.throats.size();
-  if (geom.pores.size() != np || geom.throats.size() != nt || laws.size() != nt)
+  if (geom.pores.size() != np || geom.throats.size() != nt || merged.windowOf.size() != nt ||
+      laws.size() != merged.windows.size())
     throw std::logic_error("network view: geometry, laws and tessellation disagree in size");
   const bool solved = pressure.size() == np && flux.size() == nt;
 
@@ -38,7 +42,7 @@ LineMesh networkMesh(const dempnm::FlowNetwork& net, const dem::Box& box, const 
   const dem::Vec3 length = box.size();
   MeshField g{"conductance", "m^3/(Pa s)", 1, {}}, q{"flow_rate", "m^3/s", 1, {}},
       u{"velocity", "m/s", 1, {}}, area{"fluid_area", "m^2", 1, {}}, len{"length", "m", 1, {}},
-      dir{"direction", "1", 3, {}};
+      dir{"direction", "1", 3, {}}, window{"window", "1", 1, {}};
   for (std::size_t t = 0; t < nt; ++t) {
     const dempnm::Throat& th = tess.throats[t];
     std::int64_t b = th.pore[1];
@@ -52,7 +56,9 @@ LineMesh networkMesh(const dempnm::FlowNetwork& net, const dem::Box& box, const 
     m.lines.push_back({th.pore[0], b});
     const double flow = solved ? flux[t] : 0.0;
     const double fluidArea = geom.throats[t].fluidArea;
-    g.values.push_back(laws[t].conductance);
+    const int w = merged.windowOf[t];
+    g.values.push_back(w >= 0 ? laws[w].conductance : 0.0);
+    window.values.push_back(w);
     q.values.push_back(flow);
     u.values.push_back(fluidArea > 0.0 ? flow / fluidArea : 0.0);
     area.values.push_back(fluidArea);
@@ -64,7 +70,8 @@ LineMesh networkMesh(const dempnm::FlowNetwork& net, const dem::Box& box, const 
     dir.values.insert(dir.values.end(), {d.x, d.y, d.z});
   }
   m.pointFields = {std::move(p), std::move(voidVolume), std::move(volume), std::move(image)};
-  m.lineFields = {std::move(g), std::move(q), std::move(u), std::move(area), std::move(len), std::move(dir)};
+  m.lineFields = {std::move(g),   std::move(q),   std::move(u),     std::move(area),
+                  std::move(len), std::move(dir), std::move(window)};
   return m;
 }
 
