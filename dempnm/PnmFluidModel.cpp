@@ -63,9 +63,6 @@ PnmFluidModel::PnmFluidModel(const PnmFluidConfig& options) : options_(options) 
     throw std::invalid_argument("PnmFluidModel: fluidTimeStep must be > 0 s");
   if (!(options.box.volume() > 0.0))
     throw std::invalid_argument("PnmFluidModel: the box must have a positive volume");
-  if (options.periodic[2])
-    throw std::invalid_argument("PnmFluidModel: the flow axis z must not be periodic for the network "
-                                "(fixed pressures at the bottom and top faces)");
   if (options.retessellationFraction < 0.0 || options.largePoreFactor <= 0.0)
     throw std::invalid_argument("PnmFluidModel: retessellationFraction must be >= 0 and largePoreFactor > 0");
   if (options.network.inertial && !(options.density > 0.0))
@@ -107,11 +104,16 @@ void PnmFluidModel::rebuild(const dem::ParticleStateView& state) {
   const NetworkGeometry& geom = network_->geometry();
   std::vector<char> boundary(tess.pores.size(), 0);
   std::vector<double> interior;
+  poreFace_.assign(tess.pores.size(), 0);
   for (std::size_t i = 0; i < tess.pores.size(); ++i) {
     for (int s : tess.pores[i].site) {
       const int f = tess.sites[s].face;
       if (f >= 0 && (tess.faceKind[f] == FaceKind::Inlet || tess.faceKind[f] == FaceKind::Outlet))
         boundary[i] = 1;
+      if (f >= 0 && tess.faceKind[f] == FaceKind::Inlet)
+        poreFace_[i] = 1;
+      else if (f >= 0 && tess.faceKind[f] == FaceKind::Outlet)
+        poreFace_[i] = 2;
     }
     if (!boundary[i])
       interior.push_back(geom.pores[i].voidVolume);
@@ -144,7 +146,7 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   double maxMove2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 raw = state.position[i] - previous_[i];
-    if (std::abs(raw.z) > 0.5 * lz)
+    if (!options_.periodic[2] && std::abs(raw.z) > 0.5 * lz)
       crossed = true;
     std::array<bool, 3> wrapAll{true, true, true};
     continuous_[i] += minimumImage(raw, options_.box, wrapAll);
@@ -188,6 +190,13 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
 
   network_->solve(pressureDrop_, volumeRate_);
   network_->computeForces();
+  // The flux bookkeeping of issue 16 item 5: the volume-change sources that the fixed-pressure
+  // inlet and outlet pores absorb (they add to or take from the measured flow rate Q).
+  const double q = network_->flowRate();
+  flowRateSum_ += q;
+  for (std::size_t i = 0; i < volumeRate_.size(); ++i)
+    if (poreFace_[i] != 0)
+      (poreFace_[i] == 1 ? inletSourceSum_ : outletSourceSum_) += volumeRate_[i];
 
   // Mean particle velocity and the cell-averaged interstitial fluid velocity (lab frame).
   Vec3 meanV;
@@ -267,6 +276,9 @@ std::vector<std::pair<std::string, double>> PnmFluidModel::diagnostics() const {
       {"mean_pressure_drop_over_initial", dropRatioSum_ / e},
       {"last_force_over_target", lastForceRatio_},
       {"porosity", porosity_},
+      {"mean_flow_rate_m3_s", flowRateSum_ / e},
+      {"mean_inlet_pore_volume_rate_m3_s", inletSourceSum_ / e},
+      {"mean_outlet_pore_volume_rate_m3_s", outletSourceSum_ / e},
   };
   if (network_)
     for (const auto& [k, v] : network_->result().diagnostics)

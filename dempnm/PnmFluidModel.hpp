@@ -54,6 +54,7 @@ struct PnmFluidConfig {
   PnmOptions network;                              // conductance law, inertial term, ...
   dem::Box box;                                    // the domain
   std::array<bool, 3> periodic{true, true, false}; // of the pore network; the flow axis is z
+                                                   // (periodic: dP is a jump across the period)
   double viscosity = 0.0;                          // Pa s
   double density = 0.0;                            // kg/m^3
   double fluidTimeStep = 0.0;                      // s
@@ -68,7 +69,8 @@ struct PnmFluidConfig {
 class PnmFluidModel : public dem::FluidModel {
 public:
   // Throws std::invalid_argument naming the bad option (non-positive viscosity, time step, box,
-  // a periodic flow axis, negative fractions).
+  // negative fractions). A periodic flow axis carries the pressure difference as a jump across
+  // the period (FlowNetwork): no inlet, outlet or boundary pores then.
   explicit PnmFluidModel(const PnmFluidConfig& options);
   ~PnmFluidModel() override;
 
@@ -81,8 +83,8 @@ public:
   std::vector<std::pair<std::string, double>> diagnostics() const override;
 
   // After the last exchange:
-  double pressureDrop() const { return pressureDrop_; }            // Pa
-  double superficialRelativeVelocity() const;                      // Q / A along z, m/s
+  double pressureDrop() const { return pressureDrop_; } // Pa
+  double superficialRelativeVelocity() const;           // Q / A along z, m/s
   double porosity() const { return porosity_; }
 
 private:
@@ -97,12 +99,14 @@ private:
   std::vector<dem::Vec3> tessFrame_;  // wrapped positions given to the last tessellation
   std::vector<double> volumeRate_;
   std::vector<char> inLargePore_;
+  std::vector<char> poreFace_; // per pore: 1 touches the inlet face, 2 the outlet, 0 neither
   double pressureDrop_ = 0.0;
   double meanFluidVelocity_ = 0.0;
   double porosity_ = 0.0;
   double lastForceRatio_ = 0.0;
   long exchanges_ = 0, tessellations_ = 0, updates_ = 0;
   double boundaryParticleSum_ = 0.0, largePoreSum_ = 0.0, dropRatioSum_ = 0.0;
+  double flowRateSum_ = 0.0, inletSourceSum_ = 0.0, outletSourceSum_ = 0.0;
   std::vector<std::pair<std::string, double>> seconds_; // of networks already replaced + own
 };
 

@@ -59,7 +59,7 @@ MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const
     dempnm::PnmFluidConfig o;
     o.network.inertial = settings.inertial;
     o.box = cellBox(cell);
-    o.periodic = {true, true, false};
+    o.periodic = {true, true, settings.periodicFlowAxis};
     o.viscosity = flow.viscosity;
     o.density = flow.density;
     o.fluidTimeStep = settings.fluidTimeStep;

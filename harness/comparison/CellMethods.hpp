@@ -1,10 +1,11 @@
 // CellMethods: how the periodic-cell comparison builds its two fluid models, DEM-PNM and DEM-LBM,
 // from the modules' public classes (dempnm::PnmFluidModel, lbm::LbmFluidModel), with
 // the drive of the cell (harness/comparison/CoupledRun.hpp) translated into each model's terms:
-// - PNM: periodic in x and y, inlet (bottom) and outlet (top) at fixed pressures; the pressure
-//   difference starts at G L_z and is relaxed each fluid step so that the particle-fluid force
-//   balances the bed's buoyant weight (the paper's "suitable pressure difference", Fig. 4 style
-//   relaxation with delta = 0.5 applied to the force instead of the flow rate).
+// - PNM: periodic in x, y and z, the pressure difference a jump across the z period (default), or
+//   periodic in x and y with inlet (bottom) and outlet (top) at fixed pressures (the paper's
+//   set-up, a sensitivity case); the pressure difference starts at G L_z and is relaxed each fluid
+//   step so that the particle-fluid force balances the bed's buoyant weight (the paper's "suitable pressure
+//   difference", Fig. 4 style relaxation with delta = 0.5 applied to the force instead of the flow rate).
 // - LBM: fully periodic, Guo body force G on the fluid, plus G V_p on each particle. The
 //   defaults of lbm::LbmFluidConfig that the cell relies on (LbmFluidModel.hpp): the force averaged
 //   over two LBM steps and the sandwiched-node damping (without them a node trapped in a
@@ -23,7 +24,10 @@ struct PnmSettings {
   double retessellationFraction = 0.1;
   double fluidTimeStep = 0.0; // s; 0 = the default of the suite (a tenth of the relaxation time)
   bool inertial = true;       // the inertial throat term of the paper's Eq. 5
-  bool boundaryDrag = true;   // Rong et al. 2013 drag in large inlet/outlet pores (paper 2.2)
+  // Periodic in z with the pressure difference as a jump across the period (the LBM's problem,
+  // issue 16 item 1); false: the paper's fixed-pressure bottom and top faces.
+  bool periodicFlowAxis = true;
+  bool boundaryDrag = true; // Rong et al. 2013 drag in large inlet/outlet pores (paper 2.2; faces only)
   double largePoreFactor = 3.0;
 };
 

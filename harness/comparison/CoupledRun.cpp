@@ -8,6 +8,7 @@
 #include "dem/TimeStep.hpp"
 #include "harness/Metrics.hpp"
 #include "harness/Output.hpp"
+#include "harness/comparison/Statistics.hpp"
 #include "harness/suites/CaseFiles.hpp"
 #include "reference/beetstra/beetstra.hpp"
 
@@ -55,6 +56,36 @@ FlowPoint flowPointFor(const CellParameters& cell, double reynolds) {
   f.fluidTime =
       std::min(cell.diameter * cell.diameter / nu, cell.diameter * cell.porosity / f.superficialSlip);
   return f;
+}
+
+FlowPoint flowPointWithViscosity(const CellParameters& cell, double reynolds, double viscosity) {
+  if (!(viscosity > 0.0))
+    throw std::invalid_argument("flowPointWithViscosity: viscosity must be > 0 Pa s");
+  FlowPoint f = flowPointFor(cell, reynolds);
+  f.viscosity = viscosity;
+  f.superficialSlip = reynolds * viscosity / (cell.fluidDensity * cell.diameter);
+  f.relaxationTime = f.superficialSlip / (cell.porosity * cell.reducedGravity());
+  const double nu = viscosity / f.density;
+  f.fluidTime =
+      std::min(cell.diameter * cell.diameter / nu, cell.diameter * cell.porosity / f.superficialSlip);
+  return f;
+}
+
+double nextViscosity(const std::vector<ReynoldsPoint>& history, double targetReynolds) {
+  if (history.empty() || !(targetReynolds > 0.0))
+    throw std::invalid_argument("nextViscosity: needs at least one run and a target Re > 0");
+  for (const ReynoldsPoint& p : history)
+    if (!(p.viscosity > 0.0) || !(p.measured > 0.0))
+      throw std::invalid_argument("nextViscosity: viscosity and measured Re must be > 0");
+  const ReynoldsPoint& last = history.back();
+  double a = targetReynolds < 10.0 ? 2.0 : 1.5;
+  if (history.size() >= 2) {
+    const ReynoldsPoint& prev = history[history.size() - 2];
+    if (prev.viscosity != last.viscosity && prev.measured != last.measured)
+      a = std::clamp(-std::log(last.measured / prev.measured) / std::log(last.viscosity / prev.viscosity),
+                     0.5, 3.0);
+  }
+  return last.viscosity * std::pow(last.measured / targetReynolds, 1.0 / a);
 }
 
 dem::Packing cellPacking(const CellParameters& cell) {
@@ -153,18 +184,24 @@ namespace {
 
 struct Sample {
   double meanVz = 0.0, fluidVz = 0.0, rms = 0.0, meanForce = 0.0, meanVx = 0.0;
+  double coordination = 0.0, contactShare = 0.0;
 };
 
-Sample takeSample(dem::Simulation& sim) {
+// gravityZ: the (reduced) gravity of the scene along z; weight: the buoyant weight of a particle.
+Sample takeSample(dem::Simulation& sim, double gravityZ, double weight) {
   Sample s;
   const auto v = sim.velocities();
   const auto f = sim.externalForce();
+  const auto total = sim.forces();
+  const auto m = sim.masses();
   const double n = static_cast<double>(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     s.meanVz += v[i].z / n;
     s.meanVx += v[i].x / n;
     s.meanForce += f[i].z / n;
+    s.contactShare += std::fabs(total[i].z - m[i] * gravityZ - f[i].z) / (n * weight);
   }
+  s.coordination = 2.0 * static_cast<double>(sim.contactCount()) / n;
   double var = 0.0;
   for (const auto& vi : v)
     var += (vi.z - s.meanVz) * (vi.z - s.meanVz) / n;
@@ -204,25 +241,31 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
   sim.setFluidModel(std::move(method.model));
   r.demTimeStep = sim.timeStep();
 
+  const double gravityZ = scene.effects.gravity ? scene.effects.gravity->acceleration.z : 0.0;
   const auto runBlock = [&](double duration, auto&& onSample) {
     const int samples = std::max(1, static_cast<int>(std::lround(duration / control.sampleInterval)));
     for (int k = 0; k < samples; ++k) {
       sim.runFor(control.sampleInterval);
-      const Sample s = takeSample(sim);
+      const Sample s = takeSample(sim, gravityZ, cell.buoyantWeight());
       checkFinite(s, r.method, sim.time());
       onSample(s);
     }
   };
 
-  // Settling: blocks until the slip and the fluctuation level stop changing.
-  double prevSlip = 0.0, prevRms = 0.0;
+  // Settling: blocks until neither the slip nor the fluctuation level shows a trend over the
+  // samples of the last two blocks.
+  std::size_t previousBlockStart = 0;
   for (int b = 0; b < control.maxSettleBlocks; ++b) {
     double slip = 0.0, rms = 0.0;
     int count = 0;
+    const std::size_t blockStart = r.settleSlip.size();
     runBlock(control.blockDuration, [&](const Sample& s) {
       slip += s.meanVz - s.fluidVz;
       rms += s.rms;
       ++count;
+      r.settleSampleTime.push_back(sim.time());
+      r.settleSlip.push_back(s.meanVz - s.fluidVz);
+      r.settleRms.push_back(s.rms);
     });
     slip /= count;
     rms /= count;
@@ -232,17 +275,21 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
     std::cerr << "    " << r.method << " settle block " << b + 1 << ": t = " << sim.time()
               << " s, slip = " << slip << " m/s, rms v_z = " << rms << " m/s, wall " << clock.wallSeconds()
               << " s\n";
-    if (b + 1 >= control.minSettleBlocks && b > 0) {
-      const bool slipSteady = std::fabs(slip - prevSlip) <= control.slipTolerance * std::fabs(slip);
-      const bool rmsSteady = std::fabs(rms - prevRms) <= std::max(control.fluctuationTolerance * rms,
-                                                                  control.fluctuationFloor * std::fabs(slip));
-      if (slipSteady && rmsSteady) {
+    const std::size_t from = previousBlockStart, to = r.settleSlip.size();
+    previousBlockStart = blockStart;
+    if (b + 1 >= std::max(2, control.minSettleBlocks) && to - from >= 3) {
+      const std::span<const double> t(r.settleSampleTime.data() + from, to - from);
+      const bool slipFlat =
+          stats::trend(t, std::span<const double>(r.settleSlip.data() + from, to - from), control.trendLevel)
+              .flat;
+      const bool rmsFlat =
+          stats::trend(t, std::span<const double>(r.settleRms.data() + from, to - from), control.trendLevel)
+              .flat;
+      if (slipFlat && rmsFlat) {
         r.steady = true;
         break;
       }
     }
-    prevSlip = slip;
-    prevRms = rms;
   }
   r.settleTime = sim.time();
 
@@ -258,6 +305,9 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
     r.sampleTime.push_back(sim.time());
     r.sampleSlip.push_back(s.meanVz - s.fluidVz);
     r.sampleMeanForce.push_back(s.meanForce);
+    r.sampleRms.push_back(s.rms);
+    r.sampleCoordination.push_back(s.coordination);
+    r.sampleContactShare.push_back(s.contactShare);
   });
   r.samples = r.sampleTime.size();
   r.simulatedTime = sim.time();

@@ -27,12 +27,19 @@
 // fluid makes the two methods comparable: the pore network fixes the bed's frame, the periodic
 // lattice conserves the total momentum, so their lab-frame mean particle velocities differ.
 //
-// Quasi-steady criterion: the run proceeds in blocks of `blockDuration`; the system is quasi-steady
-// when, between two consecutive blocks, the block-mean slip changes by less than `slipTolerance`
-// (relative) and the block r.m.s. of the particle velocity fluctuation by less than
-// `fluctuationTolerance` (relative) or by less than `fluctuationFloor` x the slip. Sampling then
-// runs for `windowDuration`. If the criterion is not met within `maxSettleBlocks`, the window is
-// sampled anyway and `steady` is false (reported).
+// Quasi-steady criterion (issue 16): the run proceeds in blocks of `blockDuration`; after each
+// block (from `minSettleBlocks` on) the sample series of the last two blocks, the mean slip and the
+// r.m.s. of v_z, are tested for a trend (stats::trend, OLS slope with its 95 % interval); the system
+// is quasi-steady when neither slope is distinguishable from zero. This replaces the fixed 1 %-of-
+// slip floor, which accepted states still drifting by 20 %. Sampling then runs for
+// `windowDuration`. If the criterion is not met within `maxSettleBlocks`, the window is sampled
+// anyway and `steady` is false (reported).
+//
+// State diagnostics per sample: the coordination number Z = 2 (pair contacts) / N (no walls in the
+// cell) and the contact load share <|F_c,z|> / W', F_c = F_total - m g' - F_fluid the contact force
+// on a particle and W' its buoyant weight (in a periodic cell the contact forces sum to zero, so
+// this is the part of the particles' weight passed on through contacts rather than held by their
+// own fluid force).
 #pragma once
 
 #include "dem/FluidModel.hpp"
@@ -84,6 +91,19 @@ struct FlowPoint {
   double bvkDragF = 0.0; // F_BVK(phi, Re) used
 };
 FlowPoint flowPointFor(const CellParameters& cell, double reynolds);
+// The same target Re at another viscosity (nominal U_s = Re mu / (rho_f d), tau_p, fluidTime
+// follow), for matching the measured Re (below).
+FlowPoint flowPointWithViscosity(const CellParameters& cell, double reynolds, double viscosity);
+
+// Re matching (issue 16 item 1): the viscosity for the next run so that the measured Re approaches
+// the target. Model Re_measured ~ mu^(-a): a from the last two (mu, Re_measured) points when there
+// are two with different mu (secant in log-log, clamped to [0.5, 3]), else a = 2 (Stokes regime:
+// the slip scales as 1/mu, so Re as 1/mu^2) below Re = 10 and 1.5 above. mu_next = mu (Re_m /
+// Re_target)^(1/a). Throws on non-positive input.
+struct ReynoldsPoint {
+  double viscosity = 0.0, measured = 0.0;
+};
+double nextViscosity(const std::vector<ReynoldsPoint>& history, double targetReynolds);
 
 // The shared initial packing (periodic on all axes, [0, L]^3).
 dem::Packing cellPacking(const CellParameters& cell);
@@ -106,12 +126,7 @@ struct RunControl {
   int maxSettleBlocks = 10;
   double windowDuration = 0.0; // s
   double sampleInterval = 0.0; // s between samples inside blocks and the window
-  double slipTolerance = 0.05;
-  double fluctuationTolerance = 0.15;
-  // Changes of the block r.m.s. below this fraction of the block-mean slip count as steady: a
-  // cell whose particles have come to rest relative to each other (the DEM-LBM cell at Re = 1
-  // decays to r.m.s. v_z ~ 1 % of the slip) then fluctuates around a noise floor by more than 15 %.
-  double fluctuationFloor = 0.01;
+  double trendLevel = 0.95;    // of the slope interval of the steady test
   int threads = 1;
 };
 
@@ -128,12 +143,16 @@ struct RunResult {
   std::vector<double> sampleTime;          // s
   std::vector<double> sampleSlip;          // <v_z>(t) - <u_f>(t), m/s
   std::vector<double> sampleMeanForce;     // mean particle-fluid force z per particle, N
+  std::vector<double> sampleRms;           // r.m.s. of v_z over the particles, m/s
+  std::vector<double> sampleCoordination;  // Z = 2 contacts / N
+  std::vector<double> sampleContactShare;  // <|F_c,z|> / W'
   std::vector<double> blockSlip, blockRms; // settle diagnostics per block
-  double meanSlip = 0.0;                   // window mean of <v_z> - <u_f>, m/s (interstitial, negative)
-  double meanForceZ = 0.0;                 // window mean particle-fluid force per particle along z, N
-  double superficialSlip = 0.0;            // eps |meanSlip|, m/s
-  double measuredReynolds = 0.0;           // rho_f U_s d / mu
-  double apparentPermeability = 0.0;       // mu U_s / G, m^2
+  std::vector<double> settleSampleTime, settleSlip, settleRms; // every settle sample (trend test)
+  double meanSlip = 0.0;             // window mean of <v_z> - <u_f>, m/s (interstitial, negative)
+  double meanForceZ = 0.0;           // window mean particle-fluid force per particle along z, N
+  double superficialSlip = 0.0;      // eps |meanSlip|, m/s
+  double measuredReynolds = 0.0;     // rho_f U_s d / mu
+  double apparentPermeability = 0.0; // mu U_s / G, m^2
   double wall_s = 0.0, cpu_s = 0.0, peak_rss_mb = 0.0;
   std::size_t demSteps = 0;
   double demTimeStep = 0.0, fluidTimeStep = 0.0;

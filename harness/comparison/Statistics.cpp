@@ -68,6 +68,19 @@ std::vector<std::size_t> resample(std::size_t n, std::mt19937_64& rng) {
   return idx;
 }
 
+std::vector<std::size_t> resampleBlocks(std::size_t n, std::size_t block, std::mt19937_64& rng) {
+  if (block < 1 || n < 1)
+    throw std::invalid_argument("stats::resampleBlocks: n and block must be >= 1");
+  std::vector<std::size_t> idx;
+  idx.reserve(n);
+  while (idx.size() < n) {
+    const auto start = static_cast<std::size_t>(rng() % n);
+    for (std::size_t k = 0; k < block && idx.size() < n; ++k)
+      idx.push_back((start + k) % n);
+  }
+  return idx;
+}
+
 Interval bootstrap(double point, const std::function<double(std::mt19937_64&)>& statistic,
                    const BootstrapOptions& options) {
   requireLevel(options.level, "stats::bootstrap");

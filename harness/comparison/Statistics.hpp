@@ -53,6 +53,9 @@ struct BootstrapOptions {
 
 // n indices drawn with replacement from [0, n).
 std::vector<std::size_t> resample(std::size_t n, std::mt19937_64& rng);
+// Circular block bootstrap (Politis & Romano 1992): n indices from blocks of `block` consecutive
+// indices (mod n) with uniformly drawn starts; block 1 is resample().
+std::vector<std::size_t> resampleBlocks(std::size_t n, std::size_t block, std::mt19937_64& rng);
 
 // Percentile interval of `statistic`: value = statistic(identity draw is not used; `point` is the
 // full-sample value), each draw calls statistic(rng) which resamples what it needs from rng.

@@ -11,6 +11,7 @@
 #include "harness/Plot.hpp"
 #include "harness/Suite.hpp"
 #include "harness/comparison/CellMethods.hpp"
+#include "harness/comparison/CellStatistics.hpp"
 #include "harness/comparison/CoupledRun.hpp"
 #include "harness/models/FluidModels.hpp"
 #include "harness/suites/Suites.hpp"
@@ -39,13 +40,16 @@ struct SuiteParameters {
   std::vector<double> staticResolutions{6, 8, 12}; // fixed-bed LBM permeability series
   std::vector<double> dynamicResolutions;          // extra coupled LBM runs at retessellationRe
   // Settle blocks and the window last at least so many particle relaxation times tau_p and so
-  // many fluid times (FlowPoint::fluidTime). Quick: a few tau_p and a fraction of a fluid time, so
-  // the four Re finish in minutes; the particles then move a small fraction of a diameter relative
-  // to each other and the PDFs sample one structure (stated in the report).
+  // many particle-crossing times t_c = d / U_int (crossingTime, issue 16 item 2); the settle stage
+  // lasts at least minSettleBlocks blocks and settleCrossings t_c. Full: settle >= 5 t_c, window
+  // >= 20 t_c. Quick: blocks of 0.05 t_c (at least 3 tau_p), window 0.2 t_c (at least 6 tau_p), so
+  // the four Re finish in minutes; the particles then move a fifth of a diameter relative to the
+  // fluid in the window and the PDFs sample few structures (the report prints the window in t_c).
   double blockRelaxationTimes = 3.0;
-  double blockFluidTimes = 0.1;
+  double blockCrossings = 0.05;
+  double settleCrossings = 0.0;
   double windowRelaxationTimes = 6.0;
-  double windowFluidTimes = 0.25;
+  double windowCrossings = 0.2;
   double windowSamples = 16.0; // samples in the window (also the sample spacing in blocks)
   // DEM-PNM fluid step (exchange interval), in relaxation times; DEM-LBM exchanges every lattice
   // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
@@ -55,7 +59,15 @@ struct SuiteParameters {
   // before the particles move (lbm::LbmFluidConfig::developFlowMaxSteps).
   long long lbmDevelopMaxSteps = 1500;
   double retessellationRe = 1.0;
-  std::size_t pdfBins = 40;
+  // Re matching (issue 16 item 1): rerun a method with mu from nextViscosity until its measured
+  // Re is within reMatchTolerance of the nominal one, at most reMatchIterations reruns. Quick: 0
+  // (the measured Re and its mismatch are reported); full: 4.
+  int reMatchIterations = 0;
+  double reMatchTolerance = 0.05;
+  std::size_t maxPdfBins = 512; // Freedman-Diaconis bins, at most this many
+  // The network periodic in z with the pressure difference as a jump (the LBM's problem); the
+  // paper's fixed-pressure faces run as a sensitivity case at retessellationRe.
+  bool pnmPeriodicFlowAxis = true;
 };
 
 // Developer knobs (documented in the README): PERIODIC_CELL_RE="1,10" runs a subset of the Reynolds
@@ -85,15 +97,19 @@ inline SuiteParameters parametersFor(bool quick) {
     p.staticResolutions = {10, 20, 30, 40};
     p.dynamicResolutions = {10, 20, 30};
     p.blockRelaxationTimes = 4.0;
-    p.blockFluidTimes = 0.5;
+    p.blockCrossings = 1.0;
+    p.settleCrossings = 5.0;
     p.windowRelaxationTimes = 24.0;
-    p.windowFluidTimes = 2.0;
+    p.windowCrossings = 20.0;
     p.windowSamples = 64.0;
     p.maxSettleBlocks = 10;
     p.lbmDevelopMaxSteps = 40000;
+    p.reMatchIterations = 4;
   }
   if (const std::vector<double> n = envList("PERIODIC_CELL_N", {}); !n.empty())
     p.resolution = n.front();
+  if (const std::vector<double> m = envList("PERIODIC_CELL_REMATCH", {}); !m.empty())
+    p.reMatchIterations = static_cast<int>(m.front());
   if (const std::vector<double> b = envList("PERIODIC_CELL_BLOCKS", {}); !b.empty())
     p.maxSettleBlocks = static_cast<int>(b.front());
   return p;
@@ -138,10 +154,11 @@ struct Comparison {
   metrics::Histogram a, b;
 };
 
-inline Comparison compare(const RunResult& test, const RunResult& ref, std::size_t bins) {
+// Point values only (the studies); the coupled PNM-LBM comparison uses compareRuns with intervals.
+inline Comparison compare(const RunResult& test, const RunResult& ref, std::size_t maxBins) {
   Comparison c;
   const std::vector<double> va = fluctuation(test.vzRelative), vb = fluctuation(ref.vzRelative);
-  const std::vector<double> edges = metrics::commonEdges(va, vb, bins);
+  const std::vector<double> edges = stats::freedmanDiaconisEdges(va, vb, maxBins);
   c.a = metrics::histogram(va, edges);
   c.b = metrics::histogram(vb, edges);
   c.hellinger = metrics::hellinger(c.a, c.b);
@@ -150,6 +167,48 @@ inline Comparison compare(const RunResult& test, const RunResult& ref, std::size
   c.forceRel = metrics::relativeError(test.meanForceZ, ref.meanForceZ);
   c.permRel = metrics::relativeError(test.apparentPermeability, ref.apparentPermeability);
   return c;
+}
+
+// A metric with its interval (and noise floor) in summary.json: `name`, `name_ci_lo`,
+// `name_ci_hi`, and where there is a floor `name_noise_floor` and `name_distinguishable` (0/1).
+inline void putEstimate(CaseResult& c, const std::string& name, const MetricEstimate& m) {
+  c.metrics[name] = m.value;
+  c.metrics[name + "_ci_lo"] = m.lo;
+  c.metrics[name + "_ci_hi"] = m.hi;
+  if (!std::isnan(m.noiseFloor)) {
+    c.metrics[name + "_noise_floor"] = m.noiseFloor;
+    c.metrics[name + "_distinguishable"] = m.distinguishable ? 1.0 : 0.0;
+  }
+}
+
+// The state diagnostics of one run (CellStatistics.hpp) as metrics.
+inline void putState(CaseResult& c, const RunState& st) {
+  putEstimate(c, "vprime_std", st.vprimeStd);
+  putEstimate(c, "mean_slip_m_s", st.meanSlip);
+  putEstimate(c, "apparent_permeability_m2", st.apparentPermeability);
+  putEstimate(c, "coordination_number", st.coordination);
+  putEstimate(c, "contact_load_share", st.contactShare);
+  c.metrics["vprime_lag1_autocorrelation"] = st.autocorrelation.lag1;
+  c.metrics["decorrelation_time_s"] = st.decorrelationTime;
+  c.metrics["decorrelation_crossing_times"] = st.decorrelationCrossings;
+  c.metrics["decorrelation_resolved"] = st.autocorrelation.resolved ? 1.0 : 0.0;
+  c.metrics["bootstrap_block_samples"] = static_cast<double>(st.blockLength);
+  c.metrics["window_crossing_times"] = st.windowCrossings;
+  c.metrics["settle_crossing_times"] = st.settleCrossings;
+  c.metrics["window_slip_slope_m_s2"] = st.slipTrend.slope;
+  c.metrics["window_slip_slope_ci_lo"] = st.slipTrend.lo;
+  c.metrics["window_slip_slope_ci_hi"] = st.slipTrend.hi;
+  c.metrics["window_rms_slope_m_s2"] = st.rmsTrend.slope;
+  c.metrics["window_rms_slope_ci_lo"] = st.rmsTrend.lo;
+  c.metrics["window_rms_slope_ci_hi"] = st.rmsTrend.hi;
+  c.metrics["drifting"] = st.drifting ? 1.0 : 0.0;
+  c.metrics["jammed"] = st.jammed ? 1.0 : 0.0;
+  if (!std::isnan(st.massChange))
+    c.metrics["fluid_mass_change_fraction"] = st.massChange;
+}
+
+inline std::string withInterval(const MetricEstimate& m) {
+  return fmt::format("{:.3g} [{:.3g}, {:.3g}]", m.value, m.lo, m.hi);
 }
 
 inline double stdev(const std::vector<double>& v) {
@@ -189,12 +248,30 @@ inline std::vector<double> centres(const metrics::Histogram& h) {
   return c;
 }
 
-RunControl controlFor(const SuiteParameters& p, const FlowPoint& flow, int threads);
+RunControl controlFor(const SuiteParameters& p, const CellParameters& cell, const FlowPoint& flow,
+                      int threads);
 void staticPermeability(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                         const dem::Packing& packing, SuiteResult& out, std::ostringstream& md);
 void resolutionStudy(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                      const dem::Scene& scene, std::optional<RunResult> finest, SuiteResult& out,
                      std::ostringstream& md);
+// One method at the nominal Re, rerun with a corrected viscosity until the measured Re matches
+// (SuiteParameters::reMatchIterations); `flow` is the flow point of the returned run.
+struct MatchedRun {
+  RunResult run;
+  FlowPoint flow;
+  std::vector<ReynoldsPoint> history;
+};
+MatchedRun runMatched(const SuiteParameters& p, const CellParameters& cell, const dem::Scene& scene,
+                      double re, const std::string& method, int threads);
+inline void putMatch(CaseResult& c, const MatchedRun& m) {
+  c.metrics["re_match_reruns"] = static_cast<double>(m.history.size() - 1);
+  c.metrics["viscosity_used_pa_s"] = m.flow.viscosity;
+  c.metrics["measured_re_rel_mismatch"] = m.run.measuredReynolds / m.flow.reynolds - 1.0;
+}
+void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                      const dem::Scene& scene, const std::optional<RunResult>& periodicPnm,
+                      const std::optional<RunResult>& lbm, SuiteResult& out, std::ostringstream& md);
 void retessellationStudy(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                          const dem::Scene& scene, SuiteResult& out, std::ostringstream& md);
 

@@ -5,17 +5,43 @@
 
 namespace harness::periodic_cell {
 
-RunControl controlFor(const SuiteParameters& p, const FlowPoint& flow, int threads) {
+RunControl controlFor(const SuiteParameters& p, const CellParameters& cell, const FlowPoint& flow,
+                      int threads) {
   RunControl c;
   // Blocks and window long enough for the particles (tau_p) and for the pore flow (fluidTime).
-  c.blockDuration =
-      std::max(p.blockRelaxationTimes * flow.relaxationTime, p.blockFluidTimes * flow.fluidTime);
-  c.windowDuration =
-      std::max(p.windowRelaxationTimes * flow.relaxationTime, p.windowFluidTimes * flow.fluidTime);
+  const double tc = crossingTime(cell, flow);
+  c.blockDuration = std::max(p.blockRelaxationTimes * flow.relaxationTime, p.blockCrossings * tc);
+  c.windowDuration = std::max(p.windowRelaxationTimes * flow.relaxationTime, p.windowCrossings * tc);
   c.sampleInterval = c.windowDuration / p.windowSamples;
-  c.maxSettleBlocks = p.maxSettleBlocks;
+  c.minSettleBlocks =
+      std::max(2, static_cast<int>(std::ceil(p.settleCrossings * tc / c.blockDuration - 1e-9)));
+  c.maxSettleBlocks = std::max(p.maxSettleBlocks, c.minSettleBlocks);
   c.threads = threads;
   return c;
+}
+
+MatchedRun runMatched(const SuiteParameters& p, const CellParameters& cell, const dem::Scene& scene,
+                      double re, const std::string& method, int threads) {
+  MatchedRun m;
+  m.flow = flowPointFor(cell, re);
+  for (int it = 0;; ++it) {
+    LbmSettings ls;
+    ls.resolution = p.resolution;
+    ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
+    PnmSettings ps;
+    ps.fluidTimeStep = p.pnmStepRelaxationTimes * m.flow.relaxationTime;
+    ps.periodicFlowAxis = p.pnmPeriodicFlowAxis;
+    const MethodFactory factory = method == "pnm" ? pnmMethod(cell, m.flow, ps) : lbmMethod(cell, m.flow, ls);
+    m.run = runCoupled(scene, cell, m.flow, factory, controlFor(p, cell, m.flow, threads));
+    m.history.push_back({m.flow.viscosity, m.run.measuredReynolds});
+    const double mismatch = m.run.measuredReynolds / re - 1.0;
+    std::cerr << fmt::format("    {} at mu = {:.4g} Pa s: measured Re {:.4g} ({:+.1f} %)\n", method,
+                             m.flow.viscosity, m.run.measuredReynolds, 100.0 * mismatch);
+    if (std::fabs(mismatch) <= p.reMatchTolerance || it >= p.reMatchIterations ||
+        !(m.run.measuredReynolds > 0.0))
+      return m;
+    m.flow = flowPointWithViscosity(cell, re, nextViscosity(m.history, re));
+  }
 }
 
 void staticPermeability(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
@@ -140,7 +166,7 @@ void resolutionStudy(const SuiteContext& context, const SuiteParameters& p, cons
                      const dem::Scene& scene, std::optional<RunResult> finest, SuiteResult& out,
                      std::ostringstream& md) {
   const FlowPoint flow = flowPointFor(cell, p.retessellationRe);
-  const RunControl control = controlFor(p, flow, context.threads);
+  const RunControl control = controlFor(p, cell, flow, context.threads);
   md << "\n### DEM-LBM convergence with resolution (coupled, Re = " << p.retessellationRe << ")\n\n";
   try {
     if (!finest) {
@@ -158,7 +184,7 @@ void resolutionStudy(const SuiteContext& context, const SuiteParameters& p, cons
       ls.resolution = n;
       ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
       const RunResult r = runCoupled(scene, cell, flow, lbmMethod(cell, flow, ls), control);
-      const Comparison cmp = compare(r, *finest, p.pdfBins);
+      const Comparison cmp = compare(r, *finest, p.maxPdfBins);
       CaseResult c = costCase(r, fmt::format("lbm resolution N={:g} Re={:g}", n, p.retessellationRe));
       c.params = {{"re", p.retessellationRe}, {"cells_per_diameter", n}};
       c.metrics["hellinger"] = cmp.hellinger;
@@ -195,16 +221,17 @@ void resolutionStudy(const SuiteContext& context, const SuiteParameters& p, cons
 void retessellationStudy(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                          const dem::Scene& scene, SuiteResult& out, std::ostringstream& md) {
   const FlowPoint flow = flowPointFor(cell, p.retessellationRe);
-  RunControl control = controlFor(p, flow, context.threads);
+  RunControl control = controlFor(p, cell, flow, context.threads);
   PnmSettings threshold, every;
   threshold.fluidTimeStep = every.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
   every.retessellationFraction = 0.0;
+  threshold.periodicFlowAxis = every.periodicFlowAxis = p.pnmPeriodicFlowAxis;
   md << "\n### Re-tessellation policy (DEM-PNM, Re = " << p.retessellationRe << ")\n\n";
   try {
     std::cerr << "periodic-cell: re-tessellation study at Re = " << p.retessellationRe << "\n";
     const RunResult a = runCoupled(scene, cell, flow, pnmMethod(cell, flow, threshold), control);
     const RunResult b = runCoupled(scene, cell, flow, pnmMethod(cell, flow, every), control);
-    const Comparison cmp = compare(a, b, p.pdfBins);
+    const Comparison cmp = compare(a, b, p.maxPdfBins);
     CaseResult c = costCase(a, "retessellation threshold vs every step");
     c.method = "pnm";
     c.params = {{"re", p.retessellationRe}, {"retessellation_fraction", threshold.retessellationFraction}};
@@ -232,6 +259,61 @@ void retessellationStudy(const SuiteContext& context, const SuiteParameters& p, 
   } catch (const std::exception& e) {
     md << "**The re-tessellation study stopped with an error:** `" << e.what() << "`\n";
     std::cerr << "periodic-cell: re-tessellation study: " << e.what() << "\n";
+  }
+}
+
+// The paper's fixed-pressure faces against the default periodic network at retessellationRe
+// (issue 16 item 1): how much of the PNM's v' spread and apparent permeability the faces make.
+void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                      const dem::Scene& scene, const std::optional<RunResult>& periodicPnm,
+                      const std::optional<RunResult>& lbm, SuiteResult& out, std::ostringstream& md) {
+  const FlowPoint flow = flowPointFor(cell, p.retessellationRe);
+  const RunControl control = controlFor(p, cell, flow, context.threads);
+  PnmSettings faces;
+  faces.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
+  faces.periodicFlowAxis = !p.pnmPeriodicFlowAxis;
+  const char* label = faces.periodicFlowAxis ? "periodic in z" : "fixed-pressure z faces";
+  md << "\n### Sensitivity: DEM-PNM with " << label << " (Re = " << p.retessellationRe << ")\n\n";
+  if (!periodicPnm) {
+    md << "Not run: the main DEM-PNM run at this Re is missing.\n";
+    return;
+  }
+  try {
+    std::cerr << "periodic-cell: PNM " << label << " at Re = " << p.retessellationRe << "\n";
+    const RunResult r = runCoupled(scene, cell, flow, pnmMethod(cell, flow, faces), control);
+    StatisticsOptions so;
+    so.maxBins = p.maxPdfBins;
+    const RunState st = diagnose(r, cell, flow, so), base = diagnose(*periodicPnm, cell, flow, so);
+    const PairComparison vsBase = compareRuns(r, *periodicPnm, st.blockLength, base.blockLength, so);
+    CaseResult c = costCase(r, fmt::format("Re={} pnm {}", reLabel(p.retessellationRe), label));
+    c.params = {{"re", p.retessellationRe}, {"pnm_periodic_flow_axis", faces.periodicFlowAxis ? 1.0 : 0.0}};
+    putState(c, st);
+    c.metrics["vprime_std_core"] = coreSpread(r, cell.side());
+    putEstimate(c, "wasserstein1_vs_default_pnm", vsBase.wasserstein1);
+    putEstimate(c, "permeability_rel_error_vs_default_pnm", vsBase.permeabilityRel);
+    md << fmt::format("std v' {} (default network {}), middle 60 % of z {:.3g}; apparent permeability "
+                      "{} m^2 (default {}); W1 to the default network {} (noise floor {:.3g}{}).",
+                      withInterval(st.vprimeStd), withInterval(base.vprimeStd), coreSpread(r, cell.side()),
+                      withInterval(st.apparentPermeability), withInterval(base.apparentPermeability),
+                      withInterval(vsBase.wasserstein1), vsBase.wasserstein1.noiseFloor,
+                      vsBase.wasserstein1.distinguishable ? "" : ", not distinguishable");
+    if (lbm) {
+      const RunState sl = diagnose(*lbm, cell, flow, so);
+      const PairComparison vsLbm = compareRuns(r, *lbm, st.blockLength, sl.blockLength, so);
+      putEstimate(c, "wasserstein1", vsLbm.wasserstein1);
+      putEstimate(c, "permeability_rel_error", vsLbm.permeabilityRel);
+      md << fmt::format(" Against DEM-LBM: W1 {} (floor {:.3g}), permeability_rel_error {}.",
+                        withInterval(vsLbm.wasserstein1), vsLbm.wasserstein1.noiseFloor,
+                        withInterval(vsLbm.permeabilityRel));
+    }
+    md << "\n";
+    for (const auto& [k, v] : r.diagnostics)
+      if (k.rfind("mean_", 0) == 0)
+        c.metrics["diag:" + k] = v;
+    out.cases.push_back(c);
+  } catch (const std::exception& e) {
+    md << "**The sensitivity run stopped with an error:** `" << e.what() << "`\n";
+    std::cerr << "periodic-cell: faces sensitivity: " << e.what() << "\n";
   }
 }
 

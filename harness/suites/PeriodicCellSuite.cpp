@@ -60,35 +60,32 @@ public:
     if (partEnabled("static"))
       staticPermeability(context, p, cell, packing, out, md);
 
-    std::optional<RunResult> lbmAtStudyRe;
+    std::optional<RunResult> lbmAtStudyRe, pnmAtStudyRe;
     std::vector<double> reDone, hel, ks, w1, fRel, kRel, costPnm, costLbm, reMeasPnm, reMeasLbm;
     md << "\n### Coupled runs\n\n"
        << "| Re (nominal) | mu (Pa s) | method | steady | settle (s) | window samples | measured Re | "
           "mean F_z / W | std v' | std v' (middle 60 % of z) | wall (s) | wall / simulated s "
           "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::ostringstream metricsTable, stops;
-    metricsTable << "\n| Re | hellinger (" << p.pdfBins << " bins) | ks | wasserstein1 | force_rel_error | "
-                 << "permeability_rel_error |\n|---|---|---|---|---|---|\n";
+    metricsTable << "\nEach PNM-LBM metric: value [95 % bootstrap interval] (noise floor; `~` = not "
+                    "distinguishable from it).\n\n| Re | hellinger (FD bins) | ks | wasserstein1 | "
+                    "force_rel_error | permeability_rel_error |\n|---|---|---|---|---|---|\n";
+    std::ostringstream stateTable;
+    stateTable << "\n| Re | method | state | Z | contact load share | lag-1 autocorrelation | "
+                  "decorrelation (t_c) | window (t_c) | settle (t_c) | slip slope over window (m/s^2) | "
+                  "fluid mass change |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (double re : partEnabled("coupled") ? p.reynolds : std::vector<double>{}) {
       const FlowPoint flow = flowPointFor(cell, re);
-      const RunControl control = controlFor(p, flow, context.threads);
       std::cerr << fmt::format(
           "periodic-cell: Re = {:g}: mu = {:.4g} Pa s, U_s = {:.4g} m/s, tau_p = {:.3g} s\n", re,
           flow.viscosity, flow.superficialSlip, flow.relaxationTime);
       // Each method runs on its own: a method that stops (instability, with its diagnostic) is
       // reported as a failed case and the other method's results are kept.
-      LbmSettings ls;
-      ls.resolution = p.resolution;
-      ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
-      PnmSettings ps;
-      ps.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
-      std::optional<RunResult> pnmRun, lbmRun;
+      std::optional<MatchedRun> pnmRun, lbmRun;
       for (const std::string method : {"pnm", "lbm"}) {
         try {
           std::cerr << "  DEM-" << (method == "pnm" ? "PNM" : "LBM") << " ...\n";
-          const MethodFactory factory =
-              method == "pnm" ? pnmMethod(cell, flow, ps) : lbmMethod(cell, flow, ls);
-          (method == "pnm" ? pnmRun : lbmRun) = runCoupled(scene, cell, flow, factory, control);
+          (method == "pnm" ? pnmRun : lbmRun) = runMatched(p, cell, scene, re, method, context.threads);
         } catch (const std::exception& e) {
           CaseResult failed;
           failed.name = "Re=" + reLabel(re) + " " + method;
@@ -103,52 +100,84 @@ public:
         }
       }
       if (!pnmRun || !lbmRun) {
-        for (const std::optional<RunResult>* r : {&pnmRun, &lbmRun}) {
-          if (!*r)
+        for (const std::optional<MatchedRun>* m : {&pnmRun, &lbmRun}) {
+          if (!*m)
             continue;
-          CaseResult c = costCase(**r, "Re=" + reLabel(re) + " " + (*r)->method);
+          const RunResult* r = &(*m)->run;
+          const FlowPoint& mflow = (*m)->flow;
+          CaseResult c = costCase(*r, "Re=" + reLabel(re) + " " + r->method);
           c.params = {
-              {"re", re}, {"viscosity_pa_s", flow.viscosity}, {"lbm_cells_per_diameter", p.resolution}};
-          c.metrics["force_to_buoyant_weight"] = (*r)->meanForceZ / cell.buoyantWeight();
-          c.metrics["vprime_std"] = stdev(fluctuation((*r)->vzRelative));
-          c.metrics["vprime_std_core"] = coreSpread(**r, cell.side());
+              {"re", re}, {"viscosity_pa_s", mflow.viscosity}, {"lbm_cells_per_diameter", p.resolution}};
+          c.metrics["force_to_buoyant_weight"] = r->meanForceZ / cell.buoyantWeight();
+          c.metrics["vprime_std"] = stdev(fluctuation(r->vzRelative));
+          c.metrics["vprime_std_core"] = coreSpread(*r, cell.side());
+          putMatch(c, **m);
+          try {
+            putState(c, diagnose(*r, cell, mflow));
+          } catch (const std::exception& e) {
+            std::cerr << "periodic-cell: no state diagnostics for " << r->method << ": " << e.what() << "\n";
+          }
           out.cases.push_back(c);
-          md << runRow(re, flow, cell, **r, c);
-          const std::string base = "/periodic_cell/Re_" + reLabel(re) + "/" + (*r)->method;
-          out.datasets.push_back({base + "/vprime", fluctuation((*r)->vzRelative), {}, "1"});
-          out.datasets.push_back({base + "/sample_slip", (*r)->sampleSlip, {}, "m/s"});
+          md << runRow(re, mflow, cell, *r, c);
+          const std::string base = "/periodic_cell/Re_" + reLabel(re) + "/" + r->method;
+          out.datasets.push_back({base + "/vprime", fluctuation(r->vzRelative), {}, "1"});
+          out.datasets.push_back({base + "/sample_slip", r->sampleSlip, {}, "m/s"});
         }
         metricsTable << fmt::format("| {:g} | - | - | - | - | - |\n", re);
         continue;
       }
-      const RunResult& pnm = *pnmRun;
-      const RunResult& lbm = *lbmRun;
-      const Comparison cmp = compare(pnm, lbm, p.pdfBins);
+      const RunResult& pnm = pnmRun->run;
+      const RunResult& lbm = lbmRun->run;
+      StatisticsOptions so;
+      so.maxBins = p.maxPdfBins;
+      const RunState statePnm = diagnose(pnm, cell, pnmRun->flow, so);
+      const RunState stateLbm = diagnose(lbm, cell, lbmRun->flow, so);
+      const PairComparison pc = compareRuns(pnm, lbm, statePnm.blockLength, stateLbm.blockLength, so);
+      Comparison cmp;
+      cmp.hellinger = pc.hellinger.value;
+      cmp.ks = pc.ks.value;
+      cmp.w1 = pc.wasserstein1.value;
+      cmp.forceRel = pc.forceRel.value;
+      cmp.permRel = pc.permeabilityRel.value;
+      cmp.a = pc.a;
+      cmp.b = pc.b;
       for (const RunResult* r : {&pnm, &lbm}) {
+        const RunState& st = r == &pnm ? statePnm : stateLbm;
+        const FlowPoint& mflow = r == &pnm ? pnmRun->flow : lbmRun->flow;
         CaseResult c = costCase(*r, "Re=" + reLabel(re) + " " + r->method);
         c.params = {{"re", re},
-                    {"viscosity_pa_s", flow.viscosity},
-                    {"fluid_density", flow.density},
-                    {"nominal_superficial_slip_m_s", flow.superficialSlip},
-                    {"relaxation_time_s", flow.relaxationTime},
+                    {"viscosity_pa_s", mflow.viscosity},
+                    {"fluid_density", mflow.density},
+                    {"nominal_superficial_slip_m_s", mflow.superficialSlip},
+                    {"relaxation_time_s", mflow.relaxationTime},
                     {"lbm_cells_per_diameter", p.resolution},
                     {"particles", static_cast<double>(packing.size())},
                     {"porosity", eps0}};
         c.metrics["force_to_buoyant_weight"] = r->meanForceZ / cell.buoyantWeight();
-        c.metrics["vprime_std"] = stdev(fluctuation(r->vzRelative));
+        putState(c, st);
+        putMatch(c, r == &pnm ? *pnmRun : *lbmRun);
         c.metrics["vprime_std_core"] = coreSpread(*r, cell.side());
+        c.params["pnm_periodic_flow_axis"] = p.pnmPeriodicFlowAxis ? 1.0 : 0.0;
+        stateTable << fmt::format(
+            "| {:g} | {} | {} | {} | {} | {:.2f} | {}{:.3g} | {:.3g} | {:.3g} | {:.3g} "
+            "[{:.3g}, {:.3g}] | {} |\n",
+            re, r->method, st.state(), withInterval(st.coordination), withInterval(st.contactShare),
+            st.autocorrelation.lag1, st.autocorrelation.resolved ? "" : ">= ", st.decorrelationCrossings,
+            st.windowCrossings, st.settleCrossings, st.slipTrend.slope, st.slipTrend.lo, st.slipTrend.hi,
+            std::isnan(st.massChange) ? std::string("-") : fmt::format("{:.3g}", st.massChange));
         if (r == &pnm) {
-          c.metrics["hellinger"] = cmp.hellinger;
-          c.metrics["ks"] = cmp.ks;
-          c.metrics["wasserstein1"] = cmp.w1;
-          c.metrics["force_rel_error"] = cmp.forceRel;
-          c.metrics["permeability_rel_error"] = cmp.permRel;
+          putEstimate(c, "hellinger", pc.hellinger);
+          putEstimate(c, "ks", pc.ks);
+          putEstimate(c, "wasserstein1", pc.wasserstein1);
+          putEstimate(c, "force_rel_error", pc.forceRel);
+          putEstimate(c, "permeability_rel_error", pc.permeabilityRel);
+          c.metrics["pdf_bins"] = static_cast<double>(pc.a.density.size());
           c.reference = ReferenceValue{
               lbm.apparentPermeability,
               fmt::format("DEM-LBM apparent permeability (m^2), same cell, {:g} cells/d_p", p.resolution)};
         }
         out.cases.push_back(c);
-        md << runRow(re, flow, cell, *r, c);
+        md << runRow(re, mflow, cell, *r, c);
         const std::string base = "/periodic_cell/Re_" + reLabel(re) + "/" + r->method;
         out.datasets.push_back({base + "/vprime", fluctuation(r->vzRelative), {}, "1"});
         out.datasets.push_back({base + "/vz_relative", r->vzRelative, {}, "m/s"});
@@ -161,10 +190,16 @@ public:
         out.datasets.push_back({base + "/pdf_density", h.density, {}, "1"});
       }
       out.datasets.push_back({"/periodic_cell/Re_" + reLabel(re) + "/pdf_edges", cmp.a.edges, {}, "1"});
-      metricsTable << fmt::format("| {:g} | {:.4f} | {:.4f} | {:.4g} | {:.4g} | {:.4g} |\n", re,
-                                  cmp.hellinger, cmp.ks, cmp.w1, cmp.forceRel, cmp.permRel);
-      if (re == p.retessellationRe)
+      const auto cellText = [](const MetricEstimate& m) {
+        return fmt::format("{} ({}{:.3g})", withInterval(m), m.distinguishable ? "" : "~ ", m.noiseFloor);
+      };
+      metricsTable << fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", re, cellText(pc.hellinger),
+                                  cellText(pc.ks), cellText(pc.wasserstein1), cellText(pc.forceRel),
+                                  cellText(pc.permeabilityRel));
+      if (re == p.retessellationRe) {
         lbmAtStudyRe = lbm;
+        pnmAtStudyRe = pnm;
+      }
       reDone.push_back(re);
       hel.push_back(cmp.hellinger);
       ks.push_back(cmp.ks);
@@ -184,21 +219,31 @@ public:
       pdf.yLabel = "probability density";
       pdf.series = {{"DEM-PNM", centres(cmp.a), cmp.a.density, {}, "step"},
                     {"DEM-LBM", centres(cmp.b), cmp.b.density, {}, "step"}};
-      pdf.caption = fmt::format("Re = {:g}: v' of all particles and window samples, {} common bins; "
-                                "Hellinger {:.3f}, KS {:.3f}, W1 {:.3g}.",
-                                re, p.pdfBins, cmp.hellinger, cmp.ks, cmp.w1);
+      pdf.caption = fmt::format("Re = {:g}: v' of all particles and window samples, {} common "
+                                "Freedman-Diaconis bins; Hellinger {:.3f}, KS {:.3f}, W1 {:.3g}.",
+                                re, cmp.a.density.size(), cmp.hellinger, cmp.ks, cmp.w1);
       out.plots.push_back(makePlot(pdf, context.outDir));
     }
-    md << stops.str() << metricsTable.str();
+    md << stops.str() << metricsTable.str() << "\n#### State of the cell over the window\n"
+       << stateTable.str()
+       << fmt::format(
+              "\nt_c = d / U_int, the particle-crossing time at the nominal slip. State: `jammed` when the "
+              "window-mean coordination number Z >= {:g} (the isostatic limit of frictional spheres), "
+              "`drifting` when the slip or the r.m.s. of v_z has a slope over the window whose 95 % "
+              "interval excludes zero; a PDF from a jammed or drifting cell describes that state, not a "
+              "quasi-steady suspension. Contact load share = <|F_c,z|> / W'. Intervals: circular block "
+              "bootstrap of the window's snapshots (block = the decorrelation time, seed fixed); noise "
+              "floor = the same metric between the two halves of the window of one run, the larger of "
+              "the two methods'.\n",
+              StatisticsOptions{}.jamCoordination);
     md << fmt::format(
-        "\nReading the table: `steady = no` means the quasi-steady criterion (block-mean slip within "
-        "5 %, block r.m.s. of v_z within 15 % or within 1 % of the slip between consecutive blocks) was "
-        "not met in {} settle "
-        "blocks; such a run is sampled anyway and its PDF describes the transient after the release "
+        "\nReading the table: `steady = no` means the quasi-steady criterion (no trend, at 95 %, of the "
+        "slip and of the r.m.s. of v_z over the samples of the last two settle blocks) was not met in {} "
+        "settle blocks; such a run is sampled anyway and its PDF describes the transient after the release "
         "of the particles, not the quasi-steady state.{} The std v' of the middle 60 % of the cell "
-        "height tells a boundary layer at the pore network's fixed-pressure faces from a whole-bed "
-        "effect. force_rel_error is near zero by construction (both drives hold the buoyant weight); "
-        "permeability_rel_error is the informative mean-flow measure.\n",
+        "height tells a boundary layer at the pore network's fixed-pressure faces (the sensitivity case) "
+        "from a whole-bed effect. force_rel_error is near zero by construction (both drives hold the "
+        "buoyant weight); permeability_rel_error is the informative mean-flow measure.\n",
         p.maxSettleBlocks,
         context.quick ? " Quick mode allows few blocks and short windows so the suite finishes in minutes."
                       : "");
@@ -253,6 +298,8 @@ public:
       out.plots.push_back(makePlot(rem, context.outDir));
     }
 
+    if (partEnabled("faces"))
+      facesSensitivity(context, p, cell, scene, pnmAtStudyRe, lbmAtStudyRe, out, md);
     if (partEnabled("retess"))
       retessellationStudy(context, p, cell, scene, out, md);
     if (partEnabled("resolution") && !p.dynamicResolutions.empty())

@@ -69,6 +69,16 @@ TEST(Statistics, BootstrapIntervalOfAMeanMatchesTheNormalTheory) {
   EXPECT_DOUBLE_EQ(ci.hi, 1.5);
 }
 
+TEST(Statistics, BlockResamplingKeepsRunsOfConsecutiveIndices) {
+  std::mt19937_64 rng(5);
+  const std::vector<std::size_t> idx = resampleBlocks(20, 4, rng);
+  ASSERT_EQ(idx.size(), 20u);
+  for (std::size_t b = 0; b < 20; b += 4)
+    for (std::size_t k = 1; k < 4; ++k)
+      EXPECT_EQ(idx[b + k], (idx[b] + k) % 20);
+  EXPECT_THROW(resampleBlocks(5, 0, rng), std::invalid_argument);
+}
+
 TEST(Statistics, FreedmanDiaconisWidthOfAnEvenSample) {
   // x_i = i / 1000, i = 0..1000: IQR = 0.5 exactly (type 7), n = 1001.
   std::vector<double> v;

@@ -1,0 +1,158 @@
+// harness/comparison/CellStatistics on synthetic runs with known answers: two windows drawn from
+// the same distribution are "not distinguishable" (the distance within its split-half noise floor),
+// a shifted one is; a frozen array gets the longest bootstrap block; the state criteria (jammed by
+// Z, drifting by the window trend). And the periodic cell's pore network periodic in z (issue 16
+// item 1): the pressure jump gives the force balance sum F_z = dP A of a fixed bed, with no
+// boundary pores, where the paper's fixed-pressure faces have some.
+#include "harness/comparison/CellStatistics.hpp"
+
+#include "dem/Packing.hpp"
+#include "harness/comparison/CellMethods.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace harness::comparison;
+
+// A window of `samples` snapshots of `particles` particles: v_z = mean + spread * noise, with the
+// noise of each particle an AR(1) series of coefficient phi (0: white).
+RunResult syntheticRun(std::uint64_t seed, double mean, double spread, double phi, double drift = 0.0,
+                       double z = 1.0) {
+  RunResult r;
+  r.method = "synthetic";
+  const std::size_t samples = 32, particles = 200;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> e(0.0, 1.0);
+  std::vector<double> state(particles);
+  for (double& s : state)
+    s = e(rng);
+  for (std::size_t k = 0; k < samples; ++k) {
+    double slip = 0.0;
+    for (std::size_t i = 0; i < particles; ++i) {
+      state[i] = phi * state[i] + std::sqrt(1.0 - phi * phi) * e(rng);
+      const double v = mean + drift * static_cast<double>(k) + spread * state[i];
+      r.vzRelative.push_back(v);
+      slip += v / static_cast<double>(particles);
+    }
+    r.sampleTime.push_back(0.01 * static_cast<double>(k + 1));
+    r.sampleSlip.push_back(slip);
+    r.sampleMeanForce.push_back(1.0 + 0.001 * e(rng));
+    r.sampleRms.push_back(spread);
+    r.sampleCoordination.push_back(z);
+    r.sampleContactShare.push_back(0.1);
+  }
+  r.samples = samples;
+  r.meanSlip = stats::mean(r.sampleSlip);
+  r.apparentPermeability = 1.0;
+  return r;
+}
+
+TEST(CellStatistics, SameDistributionIsNotDistinguishableAShiftedOneIs) {
+  const CellParameters cell;
+  const FlowPoint flow = flowPointFor(cell, 1.0);
+  const RunResult a = syntheticRun(1, -0.01, 0.003, 0.0), b = syntheticRun(2, -0.01, 0.003, 0.0);
+  const RunResult shifted = syntheticRun(3, -0.01, 0.006, 0.0);
+  const RunState sa = diagnose(a, cell, flow), sb = diagnose(b, cell, flow);
+  EXPECT_EQ(sa.blockLength, 1u);
+  const PairComparison same = compareRuns(a, b, sa.blockLength, sb.blockLength);
+  EXPECT_FALSE(same.wasserstein1.distinguishable);
+  EXPECT_FALSE(same.ks.distinguishable);
+  EXPECT_LE(same.wasserstein1.lo, same.wasserstein1.value);
+  EXPECT_GE(same.wasserstein1.hi, same.wasserstein1.value);
+  const PairComparison diff = compareRuns(shifted, a, 1, 1);
+  EXPECT_TRUE(diff.wasserstein1.distinguishable);
+  EXPECT_TRUE(diff.ks.distinguishable);
+  EXPECT_TRUE(diff.hellinger.distinguishable);
+  // The v' spread doubles: its interval holds 2 x 0.3 and excludes 0.3.
+  const RunState ss = diagnose(shifted, cell, flow);
+  EXPECT_TRUE(ss.vprimeStd.lo < 0.6 && 0.6 < ss.vprimeStd.hi);
+  EXPECT_GT(ss.vprimeStd.lo, 0.35);
+  // Freedman-Diaconis bins: many more than the 40 of old on a sample of 6400.
+  EXPECT_GT(diff.a.density.size(), 40u);
+}
+
+TEST(CellStatistics, FrozenOffsetsGetLongBlocksAndStatesFollowTheirCriteria) {
+  const CellParameters cell;
+  const FlowPoint flow = flowPointFor(cell, 1.0);
+  const RunState frozen = diagnose(syntheticRun(4, -0.01, 0.003, 0.999), cell, flow);
+  EXPECT_GT(frozen.autocorrelation.lag1, 0.95);
+  EXPECT_EQ(frozen.blockLength, 16u); // never decorrelates: half the window
+  EXPECT_FALSE(frozen.jammed);
+  EXPECT_FALSE(frozen.drifting);
+  EXPECT_EQ(frozen.state(), "mobile");
+  const RunState jammed = diagnose(syntheticRun(5, -0.01, 0.003, 0.0, 0.0, 4.5), cell, flow);
+  EXPECT_TRUE(jammed.jammed);
+  EXPECT_NEAR(jammed.coordination.value, 4.5, 1e-12);
+  const RunState drifting = diagnose(syntheticRun(6, -0.01, 0.003, 0.0, 1e-4), cell, flow);
+  EXPECT_TRUE(drifting.drifting);
+  EXPECT_EQ(drifting.state(), "drifting");
+  EXPECT_NEAR(drifting.windowCrossings, 32 * 0.01 / crossingTime(cell, flow), 1e-9);
+}
+
+TEST(CellStatistics, ViscosityIterationMatchesTheMeasuredReynoldsNumber) {
+  // Stokes law Re_m = C / mu^2: one step lands on the target. A mixed law Re_m = C / (mu^2 + k mu)
+  // (viscous plus inertial drag): within 5 % in at most 3 steps of the secant.
+  const auto stokes = [](double mu) { return 0.02 / (mu * mu); };
+  const double mu1 = nextViscosity({{0.141, stokes(0.141)}}, 1.0);
+  EXPECT_NEAR(stokes(mu1), 1.0, 1e-12);
+  const auto mixed = [](double mu) { return 0.01 / (mu * mu + 0.05 * mu); };
+  std::vector<ReynoldsPoint> h{{0.0424, mixed(0.0424)}};
+  int steps = 0;
+  while (std::fabs(h.back().measured / 10.0 - 1.0) > 0.05 && steps < 10) {
+    const double mu = nextViscosity(h, 10.0);
+    h.push_back({mu, mixed(mu)});
+    ++steps;
+  }
+  EXPECT_LE(steps, 3);
+  EXPECT_THROW(nextViscosity({}, 1.0), std::invalid_argument);
+  const CellParameters cell;
+  const FlowPoint f = flowPointWithViscosity(cell, 1.0, 0.2);
+  EXPECT_NEAR(f.superficialSlip, 1.0 * 0.2 / (1000.0 * 0.01), 1e-15);
+}
+
+std::map<std::string, double> exchangeAtRest(bool periodicFlowAxis, double* forceOverDrive) {
+  const CellParameters cell;
+  const FlowPoint flow = flowPointFor(cell, 1.0);
+  const dem::Packing packing = cellPacking(cell);
+  const dem::Scene scene = cellScene(cell, packing);
+  PnmSettings s;
+  s.fluidTimeStep = 0.2 * flow.relaxationTime;
+  s.periodicFlowAxis = periodicFlowAxis;
+  CoupledMethod m = pnmMethod(cell, flow, s)(scene);
+  const std::size_t n = packing.size();
+  std::vector<dem::Vec3> zero(n), force(n), torque(n);
+  dem::ParticleStateView view{packing.centre, zero, zero, packing.radius, 0.0};
+  m.model->exchange(view, force, torque);
+  double fz = 0.0;
+  for (const dem::Vec3& f : force)
+    fz += f.z;
+  const double l = cell.side();
+  *forceOverDrive = fz / (cell.driveGradient() * l * l * l);
+  std::map<std::string, double> d;
+  for (const auto& [k, v] : m.model->diagnostics())
+    d[k] = v;
+  return d;
+}
+
+TEST(CellStatistics, PeriodicNetworkCarriesThePressureJumpAndHasNoBoundaryPores) {
+  double periodicRatio = 0.0, facesRatio = 0.0;
+  const auto periodic = exchangeAtRest(true, &periodicRatio);
+  const auto faces = exchangeAtRest(false, &facesRatio);
+  // A fixed bed: the particles take dP A = G L^3 (the network's force balance, Eqs. 6-7).
+  EXPECT_NEAR(periodicRatio, 1.0, 0.02);
+  EXPECT_EQ(periodic.at("mean_large_boundary_pores"), 0.0);
+  EXPECT_EQ(periodic.at("mean_boundary_drag_particles"), 0.0);
+  EXPECT_GT(periodic.at("mean_flow_rate_m3_s"), 0.0);
+  EXPECT_EQ(periodic.at("mean_inlet_pore_volume_rate_m3_s"), 0.0);
+  EXPECT_GT(faces.at("mean_large_boundary_pores"), 0.0);
+  EXPECT_GT(faces.at("mean_flow_rate_m3_s"), 0.0);
+}
+
+} // namespace
