@@ -8,6 +8,7 @@
 #include "dem/TimeStep.hpp"
 #include "harness/Metrics.hpp"
 #include "harness/Output.hpp"
+#include "harness/SceneOverrides.hpp"
 #include "harness/comparison/Statistics.hpp"
 #include "harness/suites/CaseFiles.hpp"
 #include "reference/beetstra/beetstra.hpp"
@@ -111,7 +112,10 @@ void expectSame(const char* what, double file, double code) {
 } // namespace
 
 dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing) {
-  const SceneFile file = loadCaseFile("periodic_cell/cell.toml");
+  const SceneFile file =
+      loadCaseFile("periodic_cell/cell.toml",
+                   {{"materials.0.density", tomlLiteral(cell.particleDensity)},
+                    {"gravity.acceleration", tomlLiteral(dem::Vec3{0.0, 0.0, -cell.reducedGravity()})}});
   const dem::Scene& s = file.scene;
   const double l = cell.side();
   for (int k = 0; k < 3; ++k) {

@@ -111,6 +111,8 @@ dem::Packing cellPacking(const CellParameters& cell);
 // source), one material, reduced gravity, hertz_mindlin and sliding_friction, Rayleigh-fraction
 // time step; no fluid (the driver sets the model directly). Throws std::runtime_error naming the
 // key where the file disagrees with `cell` or its particles are not exactly `packing`.
+// The file's material density and gravity are set from `cell` (rho_p and g (1 - rho_f / rho_p)),
+// so a density ratio declared in cases/periodic_cell/suite.toml reaches the DEM.
 dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing);
 
 // A fluid model for the driver; its mean fluid velocity and diagnostics come through

@@ -10,10 +10,12 @@
 #include "harness/Output.hpp"
 #include "harness/Plot.hpp"
 #include "harness/Suite.hpp"
+#include "harness/TomlTable.hpp"
 #include "harness/comparison/CellMethods.hpp"
 #include "harness/comparison/CellStatistics.hpp"
 #include "harness/comparison/CoupledRun.hpp"
 #include "harness/models/FluidModels.hpp"
+#include "harness/suites/CaseFiles.hpp"
 #include "harness/suites/Suites.hpp"
 #include "lbm/Permeability.hpp"
 #include "reference/kozeny_carman/kozeny_carman.hpp"
@@ -64,7 +66,11 @@ struct SuiteParameters {
   // (the measured Re and its mismatch are reported); full: 4.
   int reMatchIterations = 0;
   double reMatchTolerance = 0.05;
-  std::size_t maxPdfBins = 512; // Freedman-Diaconis bins, at most this many
+  std::size_t maxPdfBins = 512;
+  // From cases/periodic_cell/suite.toml.
+  double fluidDensity = 1000.0, densityRatio = 2.5;
+  double checkRe = 1.0;
+  std::vector<double> densityFactors, exchangeIntervals; // Freedman-Diaconis bins, at most this many
   // The network periodic in z with the pressure difference as a jump (the LBM's problem); the
   // paper's fixed-pressure faces run as a sensitivity case at retessellationRe.
   bool pnmPeriodicFlowAxis = true;
@@ -90,6 +96,27 @@ inline bool partEnabled(const std::string& part) {
 
 inline SuiteParameters parametersFor(bool quick) {
   SuiteParameters p;
+  {
+    const SuiteData data("periodic_cell/suite.toml");
+    const TomlTable root = data.table();
+    const auto section = [&root](const std::string& key) {
+      if (auto t = root.optTable(key))
+        return *t;
+      root.fail("", "missing table [" + key + "]");
+    };
+    const TomlTable c = section("cell");
+    p.fluidDensity = c.number("fluid_density", NumberRange::positive());
+    p.densityRatio = c.number("density_ratio", NumberRange::open(1.0, 1e6));
+    c.finish();
+    const TomlTable k = section("checks");
+    p.checkRe = k.number("re", NumberRange::positive());
+    p.densityFactors = k.numberList("density_factors", NumberRange::positive());
+    p.exchangeIntervals =
+        k.numberList(quick ? "exchange_intervals_quick" : "exchange_intervals", NumberRange::positive());
+    k.declare(quick ? "exchange_intervals" : "exchange_intervals_quick");
+    k.finish();
+    root.finish();
+  }
   p.reynolds = envList("PERIODIC_CELL_RE", p.reynolds);
   if (!quick) {
     // Full: the paper's 40 cells per diameter; convergence at 10, 20, 30 (static and coupled).
@@ -113,6 +140,14 @@ inline SuiteParameters parametersFor(bool quick) {
   if (const std::vector<double> b = envList("PERIODIC_CELL_BLOCKS", {}); !b.empty())
     p.maxSettleBlocks = static_cast<int>(b.front());
   return p;
+}
+
+// The cell with the declared fluid density and density ratio (the rest: CellParameters).
+inline CellParameters cellFor(const SuiteParameters& p) {
+  CellParameters c;
+  c.fluidDensity = p.fluidDensity;
+  c.particleDensity = p.densityRatio * p.fluidDensity;
+  return c;
 }
 
 inline std::string reLabel(double re) {
@@ -269,6 +304,8 @@ inline void putMatch(CaseResult& c, const MatchedRun& m) {
   c.metrics["viscosity_used_pa_s"] = m.flow.viscosity;
   c.metrics["measured_re_rel_mismatch"] = m.run.measuredReynolds / m.flow.reynolds - 1.0;
 }
+void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                       const dem::Packing& packing, SuiteResult& out, std::ostringstream& md);
 void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                       const dem::Scene& scene, const std::optional<RunResult>& periodicPnm,
                       const std::optional<RunResult>& lbm, SuiteResult& out, std::ostringstream& md);

@@ -317,4 +317,99 @@ void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, con
   }
 }
 
+// The pore network's dynamics checks (issue 16 item 5) at checkRe, DEM-PNM only:
+// - inertia: rho_p x factor at a fixed buoyant weight (g scaled), the same mu, fluid step and
+//   windows: at St << 1 v' must not change (W1 to the base run within its noise floor);
+// - exchange interval: the base 0.2 tau_p against shorter intervals (the same distances);
+// - flux bookkeeping of each run: the network's flow rate Q beside the volume-change sources the
+//   fixed-pressure pores absorb (zero for the periodic network) and U_s from the particles' slip.
+void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
+                       const dem::Packing& packing, SuiteResult& out, std::ostringstream& md) {
+  const FlowPoint flow = flowPointFor(cell, p.checkRe);
+  const RunControl control = controlFor(p, cell, flow, context.threads);
+  const double baseStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
+  StatisticsOptions so;
+  so.maxBins = p.maxPdfBins;
+  md << "\n### DEM-PNM dynamics checks (Re = " << p.checkRe << ")\n\n"
+     << "| variant | std v' | W1 to base (noise floor) | apparent permeability (m^2) | Q (m^3/s) | inlet / "
+        "outlet pore volume sources (m^3/s) | wall (s) |\n|---|---|---|---|---|---|---|\n";
+  try {
+    PnmSettings ps;
+    ps.fluidTimeStep = baseStep;
+    ps.periodicFlowAxis = p.pnmPeriodicFlowAxis;
+    std::cerr << "periodic-cell: PNM checks at Re = " << p.checkRe << "\n";
+    const dem::Scene scene = cellScene(cell, packing);
+    const RunResult base = runCoupled(scene, cell, flow, pnmMethod(cell, flow, ps), control);
+    const RunState baseState = diagnose(base, cell, flow, so);
+    const auto diag = [](const RunResult& r, const std::string& key) {
+      for (const auto& [k, v] : r.diagnostics)
+        if (k == key)
+          return v;
+      return 0.0;
+    };
+    const auto row = [&](const std::string& name, const RunResult& r, const RunState& st,
+                         const PairComparison* cmp) {
+      md << fmt::format(
+          "| {} | {} | {} | {} | {:.4g} | {:.3g} / {:.3g} | {:.1f} |\n", name, withInterval(st.vprimeStd),
+          cmp ? fmt::format("{} ({:.3g}{})", withInterval(cmp->wasserstein1), cmp->wasserstein1.noiseFloor,
+                            cmp->wasserstein1.distinguishable ? "" : ", ~")
+              : std::string("-"),
+          withInterval(st.apparentPermeability), diag(r, "mean_flow_rate_m3_s"),
+          diag(r, "mean_inlet_pore_volume_rate_m3_s"), diag(r, "mean_outlet_pore_volume_rate_m3_s"),
+          r.wall_s);
+    };
+    const auto record = [&](const std::string& name, const RunResult& r, const RunState& st,
+                            const PairComparison& cmp, std::map<std::string, double> params) {
+      CaseResult c = costCase(r, "pnm check " + name);
+      c.params = std::move(params);
+      c.params["re"] = p.checkRe;
+      putState(c, st);
+      putEstimate(c, "wasserstein1_vs_base", cmp.wasserstein1);
+      putEstimate(c, "permeability_rel_error_vs_base", cmp.permeabilityRel);
+      out.cases.push_back(c);
+      row(name, r, st, &cmp);
+    };
+    {
+      CaseResult c = costCase(base, "pnm check base");
+      c.params = {{"re", p.checkRe}, {"exchange_interval_tau_p", p.pnmStepRelaxationTimes}};
+      putState(c, baseState);
+      out.cases.push_back(c);
+      row(fmt::format("base (rho_p {:g}, exchange {:g} tau_p)", cell.particleDensity,
+                      p.pnmStepRelaxationTimes),
+          base, baseState, nullptr);
+    }
+    for (double f : p.densityFactors) {
+      CellParameters heavy = cell;
+      heavy.particleDensity = cell.particleDensity * f;
+      if (!(heavy.particleDensity > heavy.fluidDensity))
+        throw std::invalid_argument(fmt::format("cases/periodic_cell/suite.toml: checks.density_factors {:g} "
+                                                "makes rho_p <= rho_f; allowed: factors with rho_p > rho_f",
+                                                f));
+      heavy.gravity = cell.gravity * (cell.particleDensity - cell.fluidDensity) /
+                      (heavy.particleDensity - heavy.fluidDensity);
+      const FlowPoint hf = flowPointFor(heavy, p.checkRe); // the same mu and U_s: the same weight
+      const RunResult r = runCoupled(cellScene(heavy, packing), heavy, hf, pnmMethod(heavy, hf, ps), control);
+      const RunState st = diagnose(r, heavy, hf, so);
+      const PairComparison cmp = compareRuns(r, base, st.blockLength, baseState.blockLength, so);
+      record(fmt::format("rho_p x {:g}", f), r, st, cmp,
+             {{"particle_density", heavy.particleDensity}, {"gravity", heavy.gravity}});
+    }
+    for (double interval : p.exchangeIntervals) {
+      PnmSettings fine = ps;
+      fine.fluidTimeStep = interval * flow.relaxationTime;
+      const RunResult r = runCoupled(scene, cell, flow, pnmMethod(cell, flow, fine), control);
+      const RunState st = diagnose(r, cell, flow, so);
+      const PairComparison cmp = compareRuns(r, base, st.blockLength, baseState.blockLength, so);
+      record(fmt::format("exchange {:g} tau_p", interval), r, st, cmp,
+             {{"exchange_interval_tau_p", interval}});
+    }
+    md << "\nA variant whose W1 to the base is marked `~` is not distinguishable from the base at this "
+          "window (the noise floor: split halves of each run). At fixed buoyant weight and St << 1 the "
+          "density variants must be; the exchange interval is converged where the shorter intervals are.\n";
+  } catch (const std::exception& e) {
+    md << "**The PNM checks stopped with an error:** `" << e.what() << "`\n";
+    std::cerr << "periodic-cell: PNM checks: " << e.what() << "\n";
+  }
+}
+
 } // namespace harness::periodic_cell

@@ -36,7 +36,7 @@ public:
 
   SuiteResult run(const SuiteContext& context) override {
     const SuiteParameters p = parametersFor(context.quick);
-    const CellParameters cell;
+    const CellParameters cell = cellFor(p);
     SuiteResult out;
     out.suite = name();
     std::ostringstream md;
@@ -298,6 +298,8 @@ public:
       out.plots.push_back(makePlot(rem, context.outDir));
     }
 
+    if (partEnabled("checks"))
+      pnmDynamicsChecks(context, p, cell, packing, out, md);
     if (partEnabled("faces"))
       facesSensitivity(context, p, cell, scene, pnmAtStudyRe, lbmAtStudyRe, out, md);
     if (partEnabled("retess"))
