@@ -177,7 +177,7 @@ std::vector<double> freedmanDiaconisEdges(std::span<const double> a, std::span<c
   return edges;
 }
 
-Trend trend(std::span<const double> x, std::span<const double> y, double level) {
+Trend trend(std::span<const double> x, std::span<const double> y, double level, bool correctAutocorrelation) {
   requireFinite(x, "stats::trend (x)");
   requireFinite(y, "stats::trend (y)");
   requireLevel(level, "stats::trend");
@@ -195,13 +195,26 @@ Trend trend(std::span<const double> x, std::span<const double> y, double level) 
   Trend t;
   t.slope = sxy / sxx;
   t.intercept = my - t.slope * mx;
-  double ssr = 0.0;
+  std::vector<double> res(x.size());
+  double ssr = 0.0, lag = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const double r = y[i] - t.intercept - t.slope * x[i];
-    ssr += r * r;
+    res[i] = y[i] - t.intercept - t.slope * x[i];
+    ssr += res[i] * res[i];
+    if (i > 0)
+      lag += res[i] * res[i - 1];
   }
-  const double se = std::sqrt(ssr / (n - 2.0) / sxx);
-  const double q = studentTQuantile(0.5 + 0.5 * level, n - 2.0);
+  t.residualLag1 = ssr > 0.0 ? lag / ssr : 0.0;
+  t.effectiveSamples = n;
+  if (correctAutocorrelation && t.residualLag1 > 0.0)
+    t.effectiveSamples = n * (1.0 - t.residualLag1) / (1.0 + t.residualLag1);
+  if (t.effectiveSamples <= 3.0) {
+    t.lo = -std::numeric_limits<double>::infinity();
+    t.hi = std::numeric_limits<double>::infinity();
+    t.flat = true;
+    return t;
+  }
+  const double se = std::sqrt(ssr / (n - 2.0) / sxx) * std::sqrt((n - 2.0) / (t.effectiveSamples - 2.0));
+  const double q = studentTQuantile(0.5 + 0.5 * level, t.effectiveSamples - 2.0);
   t.lo = t.slope - q * se;
   t.hi = t.slope + q * se;
   t.flat = t.lo <= 0.0 && 0.0 <= t.hi;

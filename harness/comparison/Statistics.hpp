@@ -14,10 +14,13 @@
 //   finer of the two widths over the range of their union, capped at `maxBins` (the narrow PDF of a
 //   rigid cell then gets bins of its own width instead of one of 40 equal bins).
 // - Trend test: ordinary least squares slope of y against x with its two-sided interval from the
-//   Student t distribution with n - 2 degrees of freedom (the standard regression result, e.g.
-//   Montgomery & Runger, Applied Statistics, 11-4); `flat` when the interval contains zero. The
-//   residuals of a time series are autocorrelated, so the interval is too narrow and the test
-//   flags drift more readily than it should: conservative for a steady criterion.
+//   Student t distribution (the standard regression result, e.g. Montgomery & Runger, Applied
+//   Statistics, 11-4); `flat` when the interval contains zero. The residuals of a time series are
+//   autocorrelated, which makes the plain interval too narrow (a wandering mean reads as a trend):
+//   with the correction on, the lag-1 autocorrelation r1 of the residuals gives an effective sample
+//   size n_eff = n (1 - r1) / (1 + r1) for r1 > 0, the standard error is scaled by
+//   sqrt((n - 2) / (n_eff - 2)) and the t quantile taken at n_eff - 2 degrees of freedom (Santer et
+//   al. 2000, J. Geophys. Res. 105, 7337, Eqs. 3-6); n_eff <= 3 gives an unbounded interval.
 // - Student t quantile from the regularised incomplete beta function I_x(a, b) (continued fraction,
 //   modified Lentz; Abramowitz & Stegun 26.5.8 and 26.7.1), inverted by bisection.
 // - Autocorrelation of a set of per-particle series (deviations from the snapshot mean), averaged
@@ -81,10 +84,13 @@ struct Trend {
   double slope = 0.0; // dy/dx
   double lo = 0.0, hi = 0.0;
   double intercept = 0.0;
-  bool flat = false; // the interval contains 0
+  double residualLag1 = 0.0;     // r1 of the residuals
+  double effectiveSamples = 0.0; // n_eff (n without the correction or for r1 <= 0)
+  bool flat = false;             // the interval contains 0
 };
 // OLS slope with its `level` interval; at least 3 points, x not all equal.
-Trend trend(std::span<const double> x, std::span<const double> y, double level = 0.95);
+Trend trend(std::span<const double> x, std::span<const double> y, double level = 0.95,
+            bool correctAutocorrelation = true);
 
 // Student t distribution: CDF and the quantile (p in (0, 1), dof > 0).
 double studentTCdf(double t, double dof);

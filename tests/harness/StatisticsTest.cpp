@@ -127,6 +127,40 @@ TEST(Statistics, TrendFlatWhenNoiseDominatesAndNotWhenItDrifts) {
   EXPECT_THROW(trend(std::vector<double>{1, 1, 1}, std::vector<double>{1, 2, 3}), std::invalid_argument);
 }
 
+TEST(Statistics, TrendIntervalWidensForAutocorrelatedResiduals) {
+  // AR(1) noise, phi = 0.9, no trend: r1 ~ 0.9 gives n_eff ~ n / 19; the corrected interval is
+  // several times wider than the plain one (Santer et al. 2000).
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> e(0.0, 1.0);
+  std::vector<double> x, y;
+  double s = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    s = 0.9 * s + e(rng);
+    x.push_back(i);
+    y.push_back(s);
+  }
+  const Trend plain = trend(x, y, 0.95, false), corrected = trend(x, y);
+  EXPECT_DOUBLE_EQ(plain.slope, corrected.slope);
+  EXPECT_GT(corrected.residualLag1, 0.7);
+  EXPECT_NEAR(corrected.effectiveSamples,
+              200.0 * (1.0 - corrected.residualLag1) / (1.0 + corrected.residualLag1), 1e-9);
+  EXPECT_GT(corrected.hi - corrected.lo, 3.0 * (plain.hi - plain.lo));
+  // False trends over 400 trendless series: the plain test at 95 % rejects far more often than 5 %,
+  // the corrected one near the nominal rate (the correction is known to stay slightly liberal).
+  int plainFalse = 0, correctedFalse = 0;
+  for (int k = 0; k < 400; ++k) {
+    double a = e(rng) / std::sqrt(1.0 - 0.81);
+    for (double& v : y) {
+      a = 0.9 * a + e(rng);
+      v = a;
+    }
+    plainFalse += trend(x, y, 0.95, false).flat ? 0 : 1;
+    correctedFalse += trend(x, y).flat ? 0 : 1;
+  }
+  EXPECT_GT(plainFalse, 200);
+  EXPECT_LT(correctedFalse, 60);
+}
+
 TEST(Statistics, AutocorrelationOfAnAr1ProcessIsPhiToTheLag) {
   // 200 independent AR(1) series d(t+1) = phi d(t) + e, phi = 0.8: C(k) = phi^k, the 1/e time
   // -1 / ln(phi) = 4.48 lags. White noise: C(1) ~ 0 and a decorrelation time under one lag.
