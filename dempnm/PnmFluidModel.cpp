@@ -236,7 +236,16 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   lastForceRatio_ = options_.targetForce > 0.0 ? fz / options_.targetForce : 0.0;
   ++exchanges_;
 
-  if (options_.targetForce > 0.0) {
+  if (options_.targetForce > 0.0 && options_.periodic[2]) {
+    // Periodic flow axis: F_z = dP A + F_m with F_m the (dP-independent) forces of the pore volume
+    // changes, so dP/dF = 1/A exactly for the viscous network; the multiplicative update below
+    // assumes F_m = 0 and is unstable when dP A > 4 F_target (seen at Re = 0.1, issue 16).
+    if (!std::isfinite(fz))
+      throw std::runtime_error("PnmFluidModel: the particle-fluid force along z is not finite at t = " +
+                               std::to_string(state.time) + " s; reduce the fluid time step");
+    const dem::Vec3 size = options_.box.size();
+    pressureDrop_ += options_.forceRelaxation * (options_.targetForce - fz) / (size.x * size.y);
+  } else if (options_.targetForce > 0.0) {
     if (!(fz > 0.0) || !std::isfinite(fz))
       throw std::runtime_error(
           "PnmFluidModel: the particle-fluid force along z is " + std::to_string(fz) +

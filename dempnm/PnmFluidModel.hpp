@@ -27,7 +27,10 @@
 //  5. Drive: if targetForce > 0, the pressure difference is relaxed after every exchange,
 //     dP <- dP + relaxation (dP F_target / F_z - dP)   (the paper's Fig. 4 relaxation, delta = 0.5,
 //     applied to the force balance instead of the flow rate), so the particle-fluid force balances
-//     the bed's buoyant weight; otherwise dP stays at its initial value.
+//     the bed's buoyant weight; otherwise dP stays at its initial value. With a periodic flow axis
+//     the update is additive, dP <- dP + relaxation (F_target - F_z) / A (A the cross-section, the
+//     exact dF/dP of the viscous network), because F_z = dP A + F_m with F_m the forces of the pore
+//     volume changes, which the multiplicative form takes for part of the drive.
 // Torques are zero (Eqs. 6-7 give forces only).
 // A particle centre outside the box along a non-periodic axis (a bed blown out of the top) or a
 // non-finite one stops the run with dem::InstabilityError (step() = the fluid exchange index,

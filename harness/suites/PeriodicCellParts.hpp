@@ -94,6 +94,12 @@ inline bool partEnabled(const std::string& part) {
   return !v || !*v || std::string(v).find(part) != std::string::npos;
 }
 
+// PERIODIC_CELL_METHODS="pnm" runs the coupled part with one method only (a developer knob).
+inline bool methodEnabled(const std::string& method) {
+  const char* v = std::getenv("PERIODIC_CELL_METHODS");
+  return !v || !*v || std::string(v).find(method) != std::string::npos;
+}
+
 inline SuiteParameters parametersFor(bool quick) {
   SuiteParameters p;
   {

@@ -83,6 +83,8 @@ public:
       // reported as a failed case and the other method's results are kept.
       std::optional<MatchedRun> pnmRun, lbmRun;
       for (const std::string method : {"pnm", "lbm"}) {
+        if (!methodEnabled(method))
+          continue;
         try {
           std::cerr << "  DEM-" << (method == "pnm" ? "PNM" : "LBM") << " ...\n";
           (method == "pnm" ? pnmRun : lbmRun) = runMatched(p, cell, scene, re, method, context.threads);

@@ -155,4 +155,36 @@ TEST(CellStatistics, PeriodicNetworkCarriesThePressureJumpAndHasNoBoundaryPores)
   EXPECT_GT(faces.at("mean_flow_rate_m3_s"), 0.0);
 }
 
+TEST(CellStatistics, PeriodicNetworkForceControlHalvesTheForceErrorEachExchange) {
+  // Random particle velocities (0.05 m/s, ten times the slip at Re = 1) add the forces of the pore
+  // volume changes F_m to dP A; the additive update of a periodic network (PnmFluidModel.hpp)
+  // halves the force error each exchange: 0.5^11 after twelve exchanges of the same state. (Here
+  // F_m is small, ~3e-4 of the weight; the run that diverged under the multiplicative update, the
+  // periodic cell at Re = 0.1, is not reproduced by a unit test.)
+  const CellParameters cell;
+  const FlowPoint flow = flowPointFor(cell, 1.0);
+  const dem::Packing packing = cellPacking(cell);
+  PnmSettings s;
+  s.fluidTimeStep = 0.2 * flow.relaxationTime;
+  CoupledMethod m = pnmMethod(cell, flow, s)(cellScene(cell, packing));
+  const std::size_t n = packing.size();
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> e(0.0, 0.05);
+  std::vector<dem::Vec3> v(n), zero(n), force(n), torque(n);
+  for (dem::Vec3& vi : v)
+    vi = {e(rng), e(rng), e(rng)};
+  const double target = cell.buoyantWeight() * static_cast<double>(n);
+  double first = 0.0, last = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    dem::ParticleStateView view{packing.centre, v, zero, packing.radius, 1e-3 * k};
+    m.model->exchange(view, force, torque);
+    double fz = 0.0;
+    for (const dem::Vec3& f : force)
+      fz += f.z;
+    (k == 0 ? first : last) = fz / target - 1.0;
+  }
+  ASSERT_GT(std::fabs(first), 0.0);
+  EXPECT_NEAR(last / first, std::pow(0.5, 11), 0.2 * std::pow(0.5, 11));
+}
+
 } // namespace
