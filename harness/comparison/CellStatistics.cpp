@@ -56,9 +56,10 @@ double meanOf(const std::vector<double>& v, const std::vector<std::size_t>& pick
 } // namespace
 
 std::string RunState::state() const {
-  if (jammed && drifting)
-    return "jammed, drifting";
-  return jammed ? "jammed" : drifting ? "drifting" : "mobile";
+  const std::string motion = drifting ? "drifting" : undetermined ? "trend undetermined" : "";
+  if (jammed)
+    return motion.empty() ? "jammed" : "jammed, " + motion;
+  return motion.empty() ? "mobile" : motion;
 }
 
 double crossingTime(const CellParameters& cell, const FlowPoint& flow) {
@@ -120,6 +121,7 @@ RunState diagnose(const RunResult& r, const CellParameters& cell, const FlowPoin
   st.slipTrend = stats::trend(r.sampleTime, r.sampleSlip);
   st.rmsTrend = stats::trend(r.sampleTime, r.sampleRms);
   st.drifting = !st.slipTrend.flat || !st.rmsTrend.flat;
+  st.undetermined = !st.slipTrend.resolved || !st.rmsTrend.resolved;
   st.jammed = st.coordination.value >= o.jamCoordination;
   for (const auto& [k, v] : r.diagnostics)
     if (k == "mass_added_fraction")

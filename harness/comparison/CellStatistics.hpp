@@ -26,7 +26,8 @@
 //   as mu_s -> infinity; Song, Wang & Makse 2008, Nature 453, 629; Silbert 2010, Soft Matter 6,
 //   2918: Z_c falls from 6 at mu_s = 0 to ~4.5 at mu_s = 0.3, so 4 is the lowest a jammed frictional
 //   packing can have). A sedimenting suspension at porosity 0.5 stays well below.
-// - drifting: the slip or the r.m.s. of v_z has a slope distinguishable from zero over the window.
+// - drifting: the slip or the r.m.s. of v_z has a slope distinguishable from zero over the window;
+//   `undetermined` when either interval is unbounded (the window too short or too smooth to tell).
 // A PDF from either state describes that state, not a quasi-steady suspension; the report says so.
 #pragma once
 
@@ -64,8 +65,8 @@ struct RunState {
   std::size_t blockLength = 1;         // snapshots per bootstrap block
   stats::Trend slipTrend, rmsTrend;    // over the window, per second
   double massChange = std::numeric_limits<double>::quiet_NaN(); // model's fluid mass added / mass
-  bool jammed = false, drifting = false;
-  std::string state() const; // "mobile", "jammed", "drifting" or "jammed, drifting"
+  bool jammed = false, drifting = false, undetermined = false;
+  std::string state() const; // "mobile", "jammed", "drifting", "trend undetermined", or "jammed, ..."
 };
 
 // d / U_int with U_int = U_s / eps the nominal interstitial slip (the particle-crossing time).

@@ -283,12 +283,13 @@ RunResult runCoupled(const dem::Scene& scene, const CellParameters& cell, const 
     previousBlockStart = blockStart;
     if (b + 1 >= std::max(2, control.minSettleBlocks) && to - from >= 3) {
       const std::span<const double> t(r.settleSampleTime.data() + from, to - from);
-      const bool slipFlat =
-          stats::trend(t, std::span<const double>(r.settleSlip.data() + from, to - from), control.trendLevel)
-              .flat;
-      const bool rmsFlat =
-          stats::trend(t, std::span<const double>(r.settleRms.data() + from, to - from), control.trendLevel)
-              .flat;
+      const std::span<const double> slips(r.settleSlip.data() + from, to - from);
+      const std::span<const double> rmss(r.settleRms.data() + from, to - from);
+      const double span = t.back() - t.front();
+      const bool slipFlat = stats::trend(t, slips, control.trendLevel)
+                                .steadyWithin(span, stats::mean(slips), control.slipTolerance);
+      const bool rmsFlat = stats::trend(t, rmss, control.trendLevel)
+                               .steadyWithin(span, stats::mean(rmss), control.fluctuationTolerance);
       if (slipFlat && rmsFlat) {
         r.steady = true;
         break;

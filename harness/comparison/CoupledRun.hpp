@@ -30,7 +30,10 @@
 // Quasi-steady criterion (issue 16): the run proceeds in blocks of `blockDuration`; after each
 // block (from `minSettleBlocks` on) the sample series of the last two blocks, the mean slip and the
 // r.m.s. of v_z, are tested for a trend (stats::trend, OLS slope with its 95 % interval); the system
-// is quasi-steady when neither slope is distinguishable from zero. This replaces the fixed 1 %-of-
+// is quasi-steady when neither slope is distinguishable from zero, both intervals are bounded and
+// the change each interval allows over the two blocks is below slipTolerance (fluctuationTolerance)
+// of the mean (stats::Trend::steadyWithin: the slope shown small, not merely not shown large; a
+// still-curving series is not accepted). This replaces the fixed 1 %-of-
 // slip floor, which accepted states still drifting by 20 %. Sampling then runs for
 // `windowDuration`. If the criterion is not met within `maxSettleBlocks`, the window is sampled
 // anyway and `steady` is false (reported).
@@ -129,6 +132,10 @@ struct RunControl {
   double windowDuration = 0.0; // s
   double sampleInterval = 0.0; // s between samples inside blocks and the window
   double trendLevel = 0.95;    // of the slope interval of the steady test
+  // The change over the two tested blocks that the slope interval may allow, relative to the
+  // mean: slip and r.m.s. of v_z (the tolerances of the block criterion this test replaces).
+  double slipTolerance = 0.05;
+  double fluctuationTolerance = 0.15;
   int threads = 1;
 };
 

@@ -211,6 +211,7 @@ Trend trend(std::span<const double> x, std::span<const double> y, double level, 
     t.lo = -std::numeric_limits<double>::infinity();
     t.hi = std::numeric_limits<double>::infinity();
     t.flat = true;
+    t.resolved = false;
     return t;
   }
   const double se = std::sqrt(ssr / (n - 2.0) / sxx) * std::sqrt((n - 2.0) / (t.effectiveSamples - 2.0));

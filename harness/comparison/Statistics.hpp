@@ -20,7 +20,12 @@
 //   with the correction on, the lag-1 autocorrelation r1 of the residuals gives an effective sample
 //   size n_eff = n (1 - r1) / (1 + r1) for r1 > 0, the standard error is scaled by
 //   sqrt((n - 2) / (n_eff - 2)) and the t quantile taken at n_eff - 2 degrees of freedom (Santer et
-//   al. 2000, J. Geophys. Res. 105, 7337, Eqs. 3-6); n_eff <= 3 gives an unbounded interval.
+//   al. 2000, J. Geophys. Res. 105, 7337, Eqs. 3-6); n_eff <= 3 gives an unbounded interval and
+//   `resolved` false: the series is too short or too smooth to show either a trend or its absence
+//   (a steady criterion must then keep waiting, not accept). A slope "not distinguishable from
+//   zero" is absence of evidence: a short noisy series passes whatever it does, so the steady
+//   criterion uses steadyWithin, which also bounds the change the interval allows (an equivalence
+//   test, two one-sided tests in the sense of Schuirmann 1987).
 // - Student t quantile from the regularised incomplete beta function I_x(a, b) (continued fraction,
 //   modified Lentz; Abramowitz & Stegun 26.5.8 and 26.7.1), inverted by bisection.
 // - Autocorrelation of a set of per-particle series (deviations from the snapshot mean), averaged
@@ -33,6 +38,8 @@
 // std::invalid_argument naming the function and the problem.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -87,6 +94,13 @@ struct Trend {
   double residualLag1 = 0.0;     // r1 of the residuals
   double effectiveSamples = 0.0; // n_eff (n without the correction or for r1 <= 0)
   bool flat = false;             // the interval contains 0
+  bool resolved = true;          // the interval is bounded (n_eff > 3)
+  bool steady() const { return resolved && flat; }
+  // Equivalence form (the slope shown small, not merely not shown large): steady() and the whole
+  // interval implies a change over `span` of at most tolerance x |mean|.
+  bool steadyWithin(double span, double mean, double tolerance) const {
+    return steady() && std::max(std::fabs(lo), std::fabs(hi)) * span <= tolerance * std::fabs(mean);
+  }
 };
 // OLS slope with its `level` interval; at least 3 points, x not all equal.
 Trend trend(std::span<const double> x, std::span<const double> y, double level = 0.95,

@@ -243,6 +243,7 @@ inline void putState(CaseResult& c, const RunState& st) {
   c.metrics["window_rms_slope_ci_lo"] = st.rmsTrend.lo;
   c.metrics["window_rms_slope_ci_hi"] = st.rmsTrend.hi;
   c.metrics["drifting"] = st.drifting ? 1.0 : 0.0;
+  c.metrics["trend_undetermined"] = st.undetermined ? 1.0 : 0.0;
   c.metrics["jammed"] = st.jammed ? 1.0 : 0.0;
   if (!std::isnan(st.massChange))
     c.metrics["fluid_mass_change_fraction"] = st.massChange;

@@ -86,7 +86,7 @@ TEST(CellStatistics, FrozenOffsetsGetLongBlocksAndStatesFollowTheirCriteria) {
   EXPECT_EQ(frozen.blockLength, 16u); // never decorrelates: half the window
   EXPECT_FALSE(frozen.jammed);
   EXPECT_FALSE(frozen.drifting);
-  EXPECT_EQ(frozen.state(), "mobile");
+  EXPECT_EQ(frozen.state(), "trend undetermined"); // its mean slip wanders: neither trend nor its absence
   const RunState jammed = diagnose(syntheticRun(5, -0.01, 0.003, 0.0, 0.0, 4.5), cell, flow);
   EXPECT_TRUE(jammed.jammed);
   EXPECT_NEAR(jammed.coordination.value, 4.5, 1e-12);

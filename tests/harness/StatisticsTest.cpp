@@ -145,6 +145,22 @@ TEST(Statistics, TrendIntervalWidensForAutocorrelatedResiduals) {
   EXPECT_NEAR(corrected.effectiveSamples,
               200.0 * (1.0 - corrected.residualLag1) / (1.0 + corrected.residualLag1), 1e-9);
   EXPECT_GT(corrected.hi - corrected.lo, 3.0 * (plain.hi - plain.lo));
+  // A smooth saturating curve: the residuals of a line through it are strongly correlated, the
+  // interval is wide, and the equivalence form does not accept it as steady within 15 %.
+  std::vector<double> xs, ys;
+  for (int i = 0; i < 32; ++i) {
+    xs.push_back(i);
+    ys.push_back(1.0 - std::exp(-i / 8.0));
+  }
+  const Trend curve = trend(xs, ys);
+  EXPECT_GT(curve.residualLag1, 0.7);
+  EXPECT_FALSE(curve.steadyWithin(31.0, mean(ys), 0.15));
+  // A flat noisy series is steady within 15 % only when the interval is tight enough.
+  std::vector<double> noisy;
+  for (int i = 0; i < 32; ++i)
+    noisy.push_back(1.0 + 0.01 * e(rng));
+  EXPECT_TRUE(trend(xs, noisy).steadyWithin(31.0, 1.0, 0.15));
+  EXPECT_FALSE(trend(xs, noisy).steadyWithin(31.0, 1.0, 1e-4));
   // False trends over 400 trendless series: the plain test at 95 % rejects far more often than 5 %,
   // the corrected one near the nominal rate (the correction is known to stay slightly liberal).
   int plainFalse = 0, correctedFalse = 0;
