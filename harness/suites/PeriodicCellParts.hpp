@@ -44,14 +44,16 @@ struct SuiteParameters {
   // Settle blocks and the window last at least so many particle relaxation times tau_p and so
   // many particle-crossing times t_c = d / U_int (crossingTime, issue 16 item 2); the settle stage
   // lasts at least minSettleBlocks blocks and settleCrossings t_c. Full: settle >= 5 t_c, window
-  // >= 20 t_c. Quick: blocks of 0.05 t_c (at least 3 tau_p), window 0.2 t_c (at least 6 tau_p), so
-  // the four Re finish in minutes; the particles then move a fifth of a diameter relative to the
-  // fluid in the window and the PDFs sample few structures (the report prints the window in t_c).
+  // >= 20 t_c. Quick: blocks of 0.02 t_c (at least 3 tau_p), window 0.1 t_c (at least 6 tau_p:
+  // 0.1, 0.1, 0.73 and 3.3 t_c at Re = 0.1, 1, 10, 100), the simulated time of the earlier quick plan
+  // (min(d^2/nu, d/U_int) based), so the suite does not grow; the particles then move a tenth of a
+  // diameter relative to the fluid at low Re and the PDFs sample few structures (the report prints
+  // the window in t_c, and the intervals are wide accordingly).
   double blockRelaxationTimes = 3.0;
-  double blockCrossings = 0.05;
+  double blockCrossings = 0.02;
   double settleCrossings = 0.0;
   double windowRelaxationTimes = 6.0;
-  double windowCrossings = 0.2;
+  double windowCrossings = 0.1;
   double windowSamples = 16.0; // samples in the window (also the sample spacing in blocks)
   // DEM-PNM fluid step (exchange interval), in relaxation times; DEM-LBM exchanges every lattice
   // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
@@ -311,8 +313,10 @@ inline void putMatch(CaseResult& c, const MatchedRun& m) {
   c.metrics["viscosity_used_pa_s"] = m.flow.viscosity;
   c.metrics["measured_re_rel_mismatch"] = m.run.measuredReynolds / m.flow.reynolds - 1.0;
 }
+// `base`: the coupled part's DEM-PNM run at checkRe if there is one (it is the checks' base run).
 void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
-                       const dem::Packing& packing, SuiteResult& out, std::ostringstream& md);
+                       const dem::Packing& packing, const std::optional<RunResult>& base, SuiteResult& out,
+                       std::ostringstream& md);
 void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                       const dem::Scene& scene, const std::optional<RunResult>& periodicPnm,
                       const std::optional<RunResult>& lbm, SuiteResult& out, std::ostringstream& md);

@@ -324,7 +324,8 @@ void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, con
 // - flux bookkeeping of each run: the network's flow rate Q beside the volume-change sources the
 //   fixed-pressure pores absorb (zero for the periodic network) and U_s from the particles' slip.
 void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
-                       const dem::Packing& packing, SuiteResult& out, std::ostringstream& md) {
+                       const dem::Packing& packing, const std::optional<RunResult>& coupledBase,
+                       SuiteResult& out, std::ostringstream& md) {
   const FlowPoint flow = flowPointFor(cell, p.checkRe);
   const RunControl control = controlFor(p, cell, flow, context.threads);
   const double baseStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
@@ -339,7 +340,9 @@ void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, co
     ps.periodicFlowAxis = p.pnmPeriodicFlowAxis;
     std::cerr << "periodic-cell: PNM checks at Re = " << p.checkRe << "\n";
     const dem::Scene scene = cellScene(cell, packing);
-    const RunResult base = runCoupled(scene, cell, flow, pnmMethod(cell, flow, ps), control);
+    const RunResult base = coupledBase && p.reMatchIterations == 0
+                               ? *coupledBase
+                               : runCoupled(scene, cell, flow, pnmMethod(cell, flow, ps), control);
     const RunState baseState = diagnose(base, cell, flow, so);
     const auto diag = [](const RunResult& r, const std::string& key) {
       for (const auto& [k, v] : r.diagnostics)

@@ -301,7 +301,8 @@ public:
     }
 
     if (partEnabled("checks"))
-      pnmDynamicsChecks(context, p, cell, packing, out, md);
+      pnmDynamicsChecks(context, p, cell, packing,
+                        p.checkRe == p.retessellationRe ? pnmAtStudyRe : std::nullopt, out, md);
     if (partEnabled("faces"))
       facesSensitivity(context, p, cell, scene, pnmAtStudyRe, lbmAtStudyRe, out, md);
     if (partEnabled("retess"))
