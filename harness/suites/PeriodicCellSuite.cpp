@@ -114,8 +114,16 @@ public:
           c.metrics["vprime_std"] = stdev(fluctuation(r->vzRelative));
           c.metrics["vprime_std_core"] = coreSpread(*r, cell.side());
           putMatch(c, **m);
+          if (r->method == "pnm" && re == p.retessellationRe)
+            pnmAtStudyRe = *r;
           try {
-            putState(c, diagnose(*r, cell, mflow));
+            const RunState st = diagnose(*r, cell, mflow);
+            putState(c, st);
+            stateTable << fmt::format(
+                "| {:g} | {} | {} | {} | {} | {:.2f} | {}{:.3g} | {:.3g} | {:.3g} | - | - |\n", re, r->method,
+                st.state(), withInterval(st.coordination), withInterval(st.contactShare),
+                st.autocorrelation.lag1, st.autocorrelation.resolved ? "" : ">= ", st.decorrelationCrossings,
+                st.windowCrossings, st.settleCrossings);
           } catch (const std::exception& e) {
             std::cerr << "periodic-cell: no state diagnostics for " << r->method << ": " << e.what() << "\n";
           }
@@ -239,8 +247,9 @@ public:
               "the two methods'.\n",
               StatisticsOptions{}.jamCoordination);
     md << fmt::format(
-        "\nReading the table: `steady = no` means the quasi-steady criterion (no trend, at 95 %, of the "
-        "slip and of the r.m.s. of v_z over the samples of the last two settle blocks) was not met in {} "
+        "\nReading the table: `steady = no` means the quasi-steady criterion (over the samples of the last "
+        "two settle blocks, the 95 % slope intervals of the slip and of the r.m.s. of v_z contain zero and "
+        "allow at most 5 % and 15 % change) was not met in {} "
         "settle blocks; such a run is sampled anyway and its PDF describes the transient after the release "
         "of the particles, not the quasi-steady state.{} The std v' of the middle 60 % of the cell "
         "height tells a boundary layer at the pore network's fixed-pressure faces (the sensitivity case) "
