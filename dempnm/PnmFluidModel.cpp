@@ -63,9 +63,6 @@ PnmFluidModel::PnmFluidModel(const PnmFluidConfig& options) : options_(options) 
     throw std::invalid_argument("PnmFluidModel: fluidTimeStep must be > 0 s");
   if (!(options.box.volume() > 0.0))
     throw std::invalid_argument("PnmFluidModel: the box must have a positive volume");
-  if (options.periodic[2])
-    throw std::invalid_argument("PnmFluidModel: the flow axis z must not be periodic for the network "
-                                "(fixed pressures at the bottom and top faces)");
   if (options.retessellationFraction < 0.0 || options.largePoreFactor <= 0.0)
     throw std::invalid_argument("PnmFluidModel: retessellationFraction must be >= 0 and largePoreFactor > 0");
   if (options.superficialVelocity > 0.0 && options.targetForce > 0.0)
@@ -114,11 +111,16 @@ void PnmFluidModel::rebuild(const dem::ParticleStateView& state) {
   const NetworkGeometry& geom = network_->geometry();
   std::vector<char> boundary(tess.pores.size(), 0);
   std::vector<double> interior;
+  poreFace_.assign(tess.pores.size(), 0);
   for (std::size_t i = 0; i < tess.pores.size(); ++i) {
     for (int s : tess.pores[i].site) {
       const int f = tess.sites[s].face;
       if (f >= 0 && (tess.faceKind[f] == FaceKind::Inlet || tess.faceKind[f] == FaceKind::Outlet))
         boundary[i] = 1;
+      if (f >= 0 && tess.faceKind[f] == FaceKind::Inlet)
+        poreFace_[i] = 1;
+      else if (f >= 0 && tess.faceKind[f] == FaceKind::Outlet)
+        poreFace_[i] = 2;
     }
     if (!boundary[i])
       interior.push_back(geom.pores[i].voidVolume);
@@ -151,7 +153,7 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   double maxMove2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 raw = state.position[i] - previous_[i];
-    if (std::abs(raw.z) > 0.5 * lz)
+    if (!options_.periodic[2] && std::abs(raw.z) > 0.5 * lz)
       crossed = true;
     std::array<bool, 3> wrapAll{true, true, true};
     continuous_[i] += minimumImage(raw, options_.box, wrapAll);
@@ -198,6 +200,13 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   else
     network_->solve(pressureDrop_, volumeRate_);
   network_->computeForces();
+  // The flux bookkeeping of issue 16 item 5: the volume-change sources that the fixed-pressure
+  // inlet and outlet pores absorb (they add to or take from the measured flow rate Q).
+  const double q = network_->flowRate();
+  flowRateSum_ += q;
+  for (std::size_t i = 0; i < volumeRate_.size(); ++i)
+    if (poreFace_[i] != 0)
+      (poreFace_[i] == 1 ? inletSourceSum_ : outletSourceSum_) += volumeRate_[i];
 
   // Mean particle velocity and the cell-averaged interstitial fluid velocity (lab frame).
   Vec3 meanV;
@@ -237,7 +246,16 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   lastForceRatio_ = options_.targetForce > 0.0 ? fz / options_.targetForce : 0.0;
   ++exchanges_;
 
-  if (options_.targetForce > 0.0) {
+  if (options_.targetForce > 0.0 && options_.periodic[2]) {
+    // Periodic flow axis: F_z = dP A + F_m with F_m the (dP-independent) forces of the pore volume
+    // changes, so dP/dF = 1/A exactly for the viscous network; the multiplicative update below
+    // assumes F_m = 0 and is unstable when dP A > 4 F_target (seen at Re = 0.1, issue 16).
+    if (!std::isfinite(fz))
+      throw std::runtime_error("PnmFluidModel: the particle-fluid force along z is not finite at t = " +
+                               std::to_string(state.time) + " s; reduce the fluid time step");
+    const dem::Vec3 size = options_.box.size();
+    pressureDrop_ += options_.forceRelaxation * (options_.targetForce - fz) / (size.x * size.y);
+  } else if (options_.targetForce > 0.0) {
     if (!(fz > 0.0) || !std::isfinite(fz))
       throw std::runtime_error(
           "PnmFluidModel: the particle-fluid force along z is " + std::to_string(fz) +
@@ -334,6 +352,9 @@ std::vector<std::pair<std::string, double>> PnmFluidModel::diagnostics() const {
       {"flux_solves_per_exchange", static_cast<double>(fluxSolves_) / e},
       {"max_flux_rel_error", maxFluxError_},
       {"porosity", porosity_},
+      {"mean_flow_rate_m3_s", flowRateSum_ / e},
+      {"mean_inlet_pore_volume_rate_m3_s", inletSourceSum_ / e},
+      {"mean_outlet_pore_volume_rate_m3_s", outletSourceSum_ / e},
   };
   if (network_)
     for (const auto& [k, v] : network_->result().diagnostics)

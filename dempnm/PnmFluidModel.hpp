@@ -32,7 +32,10 @@
 //     bottom at a prescribed superficial velocity): within each exchange dP is found by secant
 //     iterations on Q_in(dP) = U A (Q_in is affine in dP for the viscous law, so the third solve is
 //     exact to round-off; with the inertial term they iterate to fluxTolerance), starting from the
-//     previous exchange's dP and slope; otherwise dP stays at its initial value.
+//     previous exchange's dP and slope; otherwise dP stays at its initial value. With a periodic flow axis
+//     the force-control update is additive, dP <- dP + relaxation (F_target - F_z) / A (A the cross-section, the
+//     exact dF/dP of the viscous network), because F_z = dP A + F_m with F_m the forces of the pore
+//     volume changes, which the multiplicative form takes for part of the drive.
 // Torques are zero (Eqs. 6-7 give forces only).
 // A particle centre outside the box along a non-periodic axis (a bed blown out of the top) or a
 // non-finite one stops the run with dem::InstabilityError (step() = the fluid exchange index,
@@ -59,6 +62,7 @@ struct PnmFluidConfig {
   PnmOptions network;                              // conductance law, inertial term, ...
   dem::Box box;                                    // the domain
   std::array<bool, 3> periodic{true, true, false}; // of the pore network; the flow axis is z
+                                                   // (periodic: dP is a jump across the period)
   double viscosity = 0.0;                          // Pa s
   double density = 0.0;                            // kg/m^3
   double fluidTimeStep = 0.0;                      // s
@@ -76,7 +80,8 @@ struct PnmFluidConfig {
 class PnmFluidModel : public dem::FluidModel {
 public:
   // Throws std::invalid_argument naming the bad option (non-positive viscosity, time step, box,
-  // a periodic flow axis, negative fractions).
+  // negative fractions). A periodic flow axis carries the pressure difference as a jump across
+  // the period (FlowNetwork): no inlet, outlet or boundary pores then.
   explicit PnmFluidModel(const PnmFluidConfig& options);
   ~PnmFluidModel() override;
 
@@ -114,6 +119,7 @@ private:
   std::vector<dem::Vec3> tessFrame_;  // wrapped positions given to the last tessellation
   std::vector<double> volumeRate_;
   std::vector<char> inLargePore_;
+  std::vector<char> poreFace_; // per pore: 1 touches the inlet face, 2 the outlet, 0 neither
   double pressureDrop_ = 0.0;
   double meanFluidVelocity_ = 0.0;
   double porosity_ = 0.0;
@@ -123,6 +129,7 @@ private:
   double maxFluxError_ = 0.0;
   long exchanges_ = 0, tessellations_ = 0, updates_ = 0;
   double boundaryParticleSum_ = 0.0, largePoreSum_ = 0.0, dropRatioSum_ = 0.0;
+  double flowRateSum_ = 0.0, inletSourceSum_ = 0.0, outletSourceSum_ = 0.0;
   std::vector<std::pair<std::string, double>> seconds_; // of networks already replaced + own
 };
 
