@@ -1,6 +1,8 @@
 // PackingIo: CSV `x,y,z,r` packings (format in PackingIo.hpp).
 #include "dem/PackingIo.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -45,18 +47,28 @@ std::string trim(const std::string& s) {
 } // namespace
 
 Packing readPackingCsv(std::istream& in, const std::string& sourceName, const Box& box,
-                       std::array<bool, 3> periodic) {
+                       std::array<bool, 3> periodic, std::vector<int>* lines) {
+  static const char* const kColumns[4] = {"x", "y", "z", "r"};
   Packing packing;
   packing.box = box;
   packing.periodic = periodic;
   std::string line;
-  std::size_t lineNo = 0;
+  int lineNo = 0;
   const auto fail = [&](const std::string& what) {
     throw std::runtime_error(sourceName + ":" + std::to_string(lineNo) + ": " + what);
   };
+  if (lines)
+    lines->clear();
   bool header = false;
   while (std::getline(in, line)) {
     ++lineNo;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      const auto byte = static_cast<unsigned char>(line[k]);
+      if (byte < 0x20 && byte != '\t' && byte != '\r')
+        fail("column " + std::to_string(k + 1) + ": byte 0x" + "0123456789abcdef"[byte >> 4] +
+             "0123456789abcdef"[byte & 15] +
+             ": not a text file; allowed: a CSV text file with the header x,y,z,r, SI (m)");
+    }
     line = trim(line);
     if (line.empty())
       continue;
@@ -66,7 +78,8 @@ Packing readPackingCsv(std::istream& in, const std::string& sourceName, const Bo
         if (ch != ' ' && ch != '\t')
           h += ch;
       if (h != "x,y,z,r")
-        fail("expected the header 'x,y,z,r', found '" + line + "'");
+        fail("expected the header 'x,y,z,r' (centre x, y, z and radius r, m), found '" + line.substr(0, 80) +
+             "'");
       header = true;
       continue;
     }
@@ -76,7 +89,7 @@ Packing readPackingCsv(std::istream& in, const std::string& sourceName, const Bo
     int n = 0;
     while (std::getline(ss, field, ',')) {
       if (n == 4)
-        fail("expected 4 columns x,y,z,r, found more");
+        fail("column 5: more than 4 columns; allowed: exactly x,y,z,r");
       field = trim(field);
       std::size_t used = 0;
       try {
@@ -84,27 +97,39 @@ Packing readPackingCsv(std::istream& in, const std::string& sourceName, const Bo
       } catch (const std::exception&) {
         used = 0;
       }
+      const std::string where = "column " + std::to_string(n + 1) + " (" + kColumns[n] + "): ";
       if (used == 0 || used != field.size())
-        fail("column " + std::to_string(n + 1) + " is not a number: '" + field + "'");
+        fail(where + "'" + field.substr(0, 40) + "' is not a number; allowed: a finite decimal number (m)");
+      if (!std::isfinite(v[n]))
+        fail(where + "'" + field + "' is not finite; allowed: a finite decimal number (m)");
       ++n;
     }
     if (n != 4)
-      fail("expected 4 columns x,y,z,r, found " + std::to_string(n));
-    if (!(v[3] > 0.0))
-      fail("radius must be positive, found " + std::to_string(v[3]));
+      fail("column " + std::to_string(n + 1) + " (" + kColumns[std::min(n, 3)] + "): missing; found " +
+           std::to_string(n) + " columns, allowed: exactly 4 (x,y,z,r)");
+    if (!(v[3] > 0.0)) {
+      std::ostringstream r;
+      r << std::setprecision(6) << v[3];
+      fail("column 4 (r): radius " + r.str() + " is not positive; allowed: r > 0 (m)");
+    }
     packing.centre.push_back({v[0], v[1], v[2]});
     packing.radius.push_back(v[3]);
+    if (lines)
+      lines->push_back(lineNo);
   }
   if (!header)
-    fail("empty file: expected the header 'x,y,z,r'");
+    fail("empty file: expected the header 'x,y,z,r' and one sphere per line");
+  if (packing.size() == 0)
+    fail("no spheres after the header; allowed: at least one line x,y,z,r");
   return packing;
 }
 
-Packing readPackingCsv(const std::string& path, const Box& box, std::array<bool, 3> periodic) {
-  std::ifstream in(path);
+Packing readPackingCsv(const std::string& path, const Box& box, std::array<bool, 3> periodic,
+                       std::vector<int>* lines) {
+  std::ifstream in(path, std::ios::binary);
   if (!in)
     throw std::runtime_error("cannot open packing file '" + path + "'");
-  return readPackingCsv(in, path, box, periodic);
+  return readPackingCsv(in, path, box, periodic, lines);
 }
 
 } // namespace dem

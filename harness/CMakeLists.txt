@@ -21,6 +21,7 @@ add_library(porebench_harness STATIC
   Report.cpp
   Builder.cpp
   Progress.cpp
+  Interrupt.cpp
   KeyValueTable.cpp
   RunCommand.cpp
   PermeabilityCommand.cpp

@@ -39,6 +39,7 @@ struct PermeabilityCommandOptions {
   double density = 1.2;       // kg/m^3
   std::filesystem::path json; // empty: print only
   int threads = 0;
+  double overlapTolerance = 0.01; // largest overlap of two spheres / smaller radius (as [domain])
 };
 int permeabilityCommand(const PermeabilityCommandOptions& options);
 

@@ -3,7 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <ctime>
+#include <fcntl.h>
 #include <fstream>
 #include <stdexcept>
 #include <sys/resource.h>
@@ -16,6 +20,26 @@ namespace fs = std::filesystem;
 fs::path temporaryPathFor(const fs::path& path) {
   return path.parent_path() /
          fmt::format(".{}.tmp-{}", path.filename().string(), static_cast<long>(getpid()));
+}
+
+std::size_t removeStaleTemporaries(const fs::path& dir) {
+  std::size_t removed = 0;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    const auto at = name.rfind(".tmp-");
+    if (name.empty() || name[0] != '.' || at == std::string::npos || at + 5 >= name.size())
+      continue;
+    const std::string digits = name.substr(at + 5);
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+      continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == getpid() || ::kill(pid, 0) == 0 || errno != ESRCH)
+      continue; // its writer may still be running
+    std::error_code ignored;
+    removed += fs::remove(entry.path(), ignored) ? 1 : 0;
+  }
+  return removed;
 }
 
 void writeAtomically(const fs::path& path, const std::function<void(const fs::path& tmp)>& write) {
@@ -31,14 +55,30 @@ void writeAtomically(const fs::path& path, const std::function<void(const fs::pa
 }
 
 void writeTextAtomically(const fs::path& path, const std::string& text) {
+  // POSIX writes, so a failure reports its errno (ENOSPC: disk full, EFBIG: a file-size limit).
   writeAtomically(path, [&](const fs::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    out.close();
-    if (!out)
-      throw std::runtime_error("write failed: " + tmp.string());
+    const auto failed = [&](const char* what) {
+      const int error = errno;
+      return std::runtime_error(fmt::format("cannot write {}: {} {} ({}); {} was not written", path.string(),
+                                            what, tmp.string(), std::strerror(error),
+                                            path.filename().string()));
+    };
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw failed("open");
+    for (std::size_t done = 0; done < text.size();) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR)
+        continue;
+      if (n <= 0) {
+        const auto e = failed("write");
+        ::close(fd);
+        throw e;
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0)
+      throw failed("close");
   });
 }
 
@@ -145,6 +185,8 @@ Json summaryToJson(const SummaryHeader& header, const std::vector<CaseResult>& c
   j["git_sha"] = header.gitSha;
   j["suite"] = header.suite;
   j["threads"] = header.threads;
+  if (!header.partial.empty())
+    j["partial"] = header.partial;
   Json rows = Json::array();
   for (const auto& c : cases)
     rows.push_back(caseToJson(c));
@@ -164,6 +206,7 @@ std::vector<CaseResult> casesFromSummary(const Json& summary, SummaryHeader* hea
       header->gitSha = summary.at("git_sha").get<std::string>();
       header->suite = summary.at("suite").get<std::string>();
       header->threads = summary.at("threads").get<int>();
+      header->partial = summary.value("partial", std::string());
     } catch (const Json::exception& e) {
       throw std::runtime_error(std::string("summary.json header: ") + e.what());
     }

@@ -26,8 +26,12 @@ void writeTextAtomically(const std::filesystem::path& path, const std::string& t
 // Parses a JSON file; throws std::runtime_error naming the file (and, from nlohmann, the line and
 // column) when it cannot be read or is not valid JSON.
 Json readJsonFile(const std::filesystem::path& file);
-// The temporary name writeAtomically uses for `path` (tests check it is gone).
+// The temporary name writeAtomically uses for `path` (tests check it is gone): ".NAME.tmp-PID".
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
+// Removes the temporaries in `dir` left by processes that no longer run (a killed run's
+// ".NAME.tmp-PID", whose NAME was then never written); returns how many. Commands call it on their
+// output folder before writing.
+std::size_t removeStaleTemporaries(const std::filesystem::path& dir);
 
 std::string porebenchVersion();
 std::string gitSha();
@@ -45,6 +49,8 @@ struct SummaryHeader {
   int threads = 1;
   std::string version = porebenchVersion();
   std::string gitSha = harness::gitSha();
+  // Non-empty: the run stopped early (e.g. SIGINT) and this says where; written as "partial".
+  std::string partial;
 };
 
 Json caseToJson(const CaseResult& c);

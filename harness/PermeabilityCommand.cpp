@@ -1,22 +1,27 @@
 // PermeabilityCommand: `porebench permeability --packing FILE.csv --box x0,y0,z0,x1,y1,z1
 // [--axis z] [--periodic x,y] [--fluid pnm|lbm] [--set KEY=VALUE ...] [--json FILE]` (design.md);
 // --resolution, --conductance, --boundary and --collision stand for the keys of those names.
-// Reads the packing (dem/PackingIo), poses dem::PermeabilityProblem and hands it with the settings
-// to the model's row of the registry (harness/models/FluidModels.hpp), which reads them with the
-// model's permeability rows; prints and writes the result JSON.
+// Reads and checks every input (harness/PermeabilityInput.hpp), hands the problem with the settings
+// to the model's row of the registry (harness/models/FluidModels.hpp); prints and writes the result
+// JSON (atomically).
 #include "dem/PackingIo.hpp"
 #include "harness/Commands.hpp"
 #include "harness/Json.hpp"
 #include "harness/KeyValueTable.hpp"
 #include "harness/Output.hpp"
+#include "harness/PermeabilityInput.hpp"
+#include "harness/SceneChecks.hpp"
 #include "harness/SceneError.hpp"
 #include "harness/TomlTable.hpp"
 #include "harness/models/FluidModels.hpp"
+#include "lbm/Permeability.hpp"
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
+#include <unistd.h>
 
 namespace harness {
 
@@ -31,14 +36,15 @@ std::vector<std::string> splitComma(const std::string& s) {
   return parts;
 }
 
-int axisIndex(const std::string& name) {
+int axisIndex(const std::string& name, const std::string& option) {
   if (name == "x")
     return 0;
   if (name == "y")
     return 1;
   if (name == "z")
     return 2;
-  throw std::invalid_argument("axis \"" + name + "\" is not one of x, y, z");
+  throw std::invalid_argument(option + ": \"" + name + "\" is not an axis; allowed: x, y, z" +
+                              (option == "--periodic" ? " (comma-separated, e.g. x,y)" : ""));
 }
 
 dem::Box parseBox(const std::string& text) {
@@ -54,49 +60,114 @@ dem::Box parseBox(const std::string& text) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != parts[i].size())
-      throw std::invalid_argument("--box: \"" + parts[i] + "\" is not a number");
+    if (used != parts[i].size() || !std::isfinite(v[i]))
+      throw std::invalid_argument(
+          "--box: \"" + parts[i] + "\" (number " + std::to_string(i + 1) +
+          ") is not a finite number; allowed: 6 finite numbers x0,y0,z0,x1,y1,z1 (m)");
   }
   dem::Box box{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
   for (int k = 0; k < 3; ++k)
     if (!(box.hi[k] > box.lo[k]))
-      throw std::invalid_argument("--box: the upper corner must exceed the lower corner on every axis");
+      throw std::invalid_argument(fmt::format("--box: {0}1 = {1:g} m is not above {0}0 = {2:g} m; allowed: "
+                                              "the upper corner above the lower one on every axis",
+                                              "xyz"[k], box.hi[k], box.lo[k]));
   return box;
+}
+
+// The LBM lattice must fit in the physical memory (with 10 % to spare for the rest of the run):
+// a resolution that does not is refused before anything is allocated.
+void checkLbmMemory(const dem::PermeabilityProblem& problem, const std::any& options) {
+  const auto& o = std::any_cast<const lbm::LbmOptions&>(options);
+  const double bytes = lbmLatticeBytes(problem.packing, o.resolution, o.precision == lbm::Precision::Float);
+  const double memory =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  if (memory > 0.0 && !(bytes <= 0.9 * memory))
+    throw std::invalid_argument(fmt::format(
+        "--resolution {:g}: the LBM lattice would need about {:.3g} GiB, more than 90 % of this machine's "
+        "memory ({:.3g} GiB); allowed: a resolution up to about {:.3g} cells per diameter for this box",
+        o.resolution, bytes / 1073741824.0, memory / 1073741824.0,
+        o.resolution * std::cbrt(0.9 * memory / bytes)));
 }
 
 } // namespace
 
-int permeabilityCommand(const PermeabilityCommandOptions& o) {
-  dem::PermeabilityProblem problem;
-  const FluidModelRow* model = findFluidModel(o.fluid);
+double lbmLatticeBytes(const dem::Packing& packing, double cellsPerDiameter, bool singlePrecision) {
+  double diameter = 0.0;
+  for (double r : packing.radius)
+    diameter += 2.0 * r;
+  diameter /= static_cast<double>(std::max<std::size_t>(1, packing.size()));
+  const double dx = diameter / cellsPerDiameter;
+  double cells = 1.0;
+  for (int k = 0; k < 3; ++k)
+    cells *= std::max(1.0, std::round(packing.box.size()[k] / dx)) + (packing.periodic[k] ? 0.0 : 2.0);
+  return cells * (2.0 * 19.0 * (singlePrecision ? 4.0 : 8.0) + 16.0);
+}
+
+PermeabilityInput readPermeabilityInput(const PermeabilityCommandOptions& o) {
+  PermeabilityInput in;
+  in.model = findFluidModel(o.fluid);
+  if (!in.model)
+    throw std::invalid_argument("--fluid \"" + o.fluid + "\": no such fluid model in this build");
+  if (!(o.viscosity > 0.0) || !(o.density > 0.0) || !std::isfinite(o.viscosity) || !std::isfinite(o.density))
+    throw std::invalid_argument("--viscosity and --density: allowed: finite numbers > 0 (Pa s, kg/m^3)");
+  if (!(o.overlapTolerance >= 0.0 && o.overlapTolerance <= 0.5))
+    throw std::invalid_argument(
+        fmt::format("--overlap-tolerance {:g}: allowed: 0 <= tolerance <= 0.5", o.overlapTolerance));
+  std::array<bool, 3> periodic{};
+  for (const auto& a : splitComma(o.periodic))
+    periodic[axisIndex(a, "--periodic")] = true;
+  const dem::Box box = parseBox(o.box);
+  in.problem.axis = axisIndex(o.axis, "--axis");
+  std::vector<int> lines;
   try {
-    if (!model)
-      throw std::invalid_argument("--fluid \"" + o.fluid + "\": no such fluid model in this build");
-    if (!(o.viscosity > 0.0) || !(o.density > 0.0))
-      throw std::invalid_argument("--viscosity and --density must be positive");
-    std::array<bool, 3> periodic{};
-    for (const auto& a : splitComma(o.periodic))
-      periodic[axisIndex(a)] = true;
-    problem.packing = dem::readPackingCsv(o.packing.string(), parseBox(o.box), periodic);
-    problem.axis = axisIndex(o.axis);
-    problem.viscosity = o.viscosity;
-    problem.density = o.density;
-  } catch (const std::exception& e) {
+    in.problem.packing = dem::readPackingCsv(o.packing.string(), box, periodic, &lines);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(std::string("--packing: ") + e.what());
+  }
+  dem::Scene scene;
+  scene.domain.box = box;
+  scene.domain.periodic = periodic;
+  for (std::size_t i = 0; i < in.problem.packing.size(); ++i) {
+    dem::ParticleInit p;
+    p.position = in.problem.packing.centre[i];
+    p.radius = in.problem.packing.radius[i];
+    scene.particles.push_back(p);
+  }
+  const std::vector<ParticleOrigin> origins = csvOrigins(o.packing.string(), lines);
+  const std::vector<int> noWallLines;
+  const std::vector<std::string> noWallTables;
+  PlacementContext context{o.packing.string(), origins, noWallLines, noWallTables, o.overlapTolerance};
+  context.requireTiling = true;
+  context.toleranceName = "--overlap-tolerance";
+  checkPlacement(scene, context);
+  in.problem.viscosity = o.viscosity;
+  in.problem.density = o.density;
+
+  const toml::value settings = keyValueTable(o.settings, "--set");
+  const TomlTable table(settings, "--set", "permeability --fluid " + o.fluid);
+  in.options = in.model->permeabilityDefaults();
+  in.model->readPermeability(TomlParamSource(table), in.options);
+  table.finish(); // an unknown key stops here, before the run
+  if (o.fluid == "lbm")
+    checkLbmMemory(in.problem, in.options);
+  return in;
+}
+
+int permeabilityCommand(const PermeabilityCommandOptions& o) {
+  PermeabilityInput in;
+  try {
+    in = readPermeabilityInput(o);
+  } catch (const SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   }
   applyThreads(o.threads);
   dem::PermeabilityResult r;
   try {
-    const toml::value settings = keyValueTable(o.settings, "--set");
-    const TomlTable table(settings, "--set", "permeability --fluid " + o.fluid);
-    std::any options = model->permeabilityDefaults();
-    model->readPermeability(TomlParamSource(table), options);
-    table.finish(); // an unknown key stops here, before the run
-    r = model->permeability(problem, options, o.threads);
-  } catch (const SceneError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
+    r = in.model->permeability(in.problem, in.options, o.threads);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -4,6 +4,7 @@
 // model also its mean fluid velocity and diagnostics, as metrics fluid_*).
 #include "harness/Builder.hpp"
 #include "harness/Commands.hpp"
+#include "harness/Interrupt.hpp"
 #include "harness/Output.hpp"
 #include "harness/OutputParticles.hpp"
 #include "harness/Progress.hpp"
@@ -14,7 +15,9 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 namespace harness {
@@ -75,6 +78,12 @@ int runCommand(const RunCommandOptions& o) {
       const std::size_t n = stepsFor(file.settling->duration, sim->timeStep());
       Progress progress("settling", n);
       for (std::size_t k = 1; k <= n; ++k) {
+        if (interruptRequested()) {
+          std::cerr << fmt::format(
+              "\ninterrupted (signal {}) while settling, at step {} of {}; nothing written\n",
+              interruptSignal(), k - 1, n);
+          return kExitInterrupted;
+        }
         sim->step();
         if ((k & 63) == 0)
           progress.update(k, sim->time());
@@ -95,6 +104,7 @@ int runCommand(const RunCommandOptions& o) {
   const dem::Scene& scene = file.scene;
   try {
     fs::create_directories(outDir);
+    removeStaleTemporaries(outDir);
     const double dt = sim->timeStep();
     std::unique_ptr<ParticleResultWriter> writer;
     if (file.output.hdf5) {
@@ -106,14 +116,24 @@ int runCommand(const RunCommandOptions& o) {
         scene.run.outputInterval > 0.0 ? stepsFor(scene.run.outputInterval, dt) : n; // final state only
     const Stopwatch runClock;
     Progress progress("run", n);
-    for (std::size_t k = 1; k <= n; ++k) {
+    std::size_t done = 0; // steps run: n, or fewer after SIGINT / SIGTERM
+    for (std::size_t k = 1; k <= n && !interruptRequested(); ++k) {
       sim->step();
+      done = k;
       if (writer && (k % every == 0 || k == n))
         writer->sample(*sim);
       if ((k & 63) == 0)
         progress.update(k, sim->time());
     }
     progress.finish();
+    std::string partial;
+    if (done < n) {
+      partial = fmt::format("interrupted by signal {} after step {} of {} (t = {:.6g} s of {:.6g} s); the "
+                            "outputs hold the state at that step",
+                            interruptSignal(), done, n, sim->time(), scene.run.duration);
+      if (writer && done % every != 0)
+        writer->sample(*sim); // the last state, so result.h5 ends where the run stopped
+    }
     const double runWall = runClock.wallSeconds();
     if (writer)
       writer->finish();
@@ -128,11 +148,13 @@ int runCommand(const RunCommandOptions& o) {
                 {"duration_s", scene.run.duration},
                 {"settle_time_s", file.settling ? file.settling->duration : 0.0},
                 {"steps", static_cast<double>(n)}};
+    if (!partial.empty())
+      c.params["steps_done"] = static_cast<double>(done);
     c.metrics = {{"kinetic_energy_j", sim->kineticEnergy()},
                  {"contacts", static_cast<double>(sim->contactCount())},
                  {"max_overlap_fraction", sim->maxOverlapFraction()},
-                 {"steps_per_s", static_cast<double>(n) / runWall},
-                 {"particle_steps_per_s", static_cast<double>(n * sim->size()) / runWall},
+                 {"steps_per_s", static_cast<double>(done) / runWall},
+                 {"particle_steps_per_s", static_cast<double>(done * sim->size()) / runWall},
                  {"settle_wall_s", settleWall},
                  {"output_samples", writer ? static_cast<double>(writer->samples()) : 0.0}};
     c.effects = sim->activeEffects();
@@ -149,14 +171,24 @@ int runCommand(const RunCommandOptions& o) {
     for (const auto& [name, seconds] : sim->effectWallSeconds())
       c.effect_wall_s[name] = seconds;
     recordCost(c, clock);
-    writeSummary(outDir / "summary.json", SummaryHeader{"run", threads}, {c});
+    SummaryHeader header{"run", threads};
+    header.partial = partial;
+    writeSummary(outDir / "summary.json", header, {c});
+    if (!partial.empty()) {
+      std::cerr << fmt::format("\n{}: {}; wrote a partial summary (\"partial\" in summary.json) to {}\n",
+                               c.name, partial, outDir.string());
+      return kExitInterrupted;
+    }
     std::cerr << fmt::format("{}: {} particles, {} steps of {:.3g} s in {:.3g} s wall; wrote {}\n", c.name,
                              sim->size(), n, dt, c.wall_s, outDir.string());
     return kExitOk;
   } catch (const dem::InstabilityError& e) {
     std::cerr << "error: " << o.scene.string() << ": the run went unstable: " << e.what() << "\n";
   } catch (const H5::Exception& e) {
-    std::cerr << "error: HDF5: " << e.getDetailMsg() << "\n";
+    const int error = errno; // HDF5 leaves the failed system call's errno (ENOSPC, EFBIG)
+    std::cerr << "error: writing " << (outDir / "result.h5").string() << " failed: HDF5 " << e.getFuncName()
+              << ": " << e.getDetailMsg() << " (system: " << std::strerror(error)
+              << "); result.h5 was not written (is the disk full, or a file-size limit reached?)\n";
   } catch (const std::exception& e) {
     std::cerr << "error: " << o.scene.string() << ": " << e.what() << "\n";
   }

@@ -237,7 +237,8 @@ private:
   }
 
   void addPacking(const TomlTable& t, const std::string& key, const dem::Packing& p, int material, bool fixed,
-                  const dem::Vec3& velocity) {
+                  const dem::Vec3& velocity, const std::string& csvFile = {},
+                  const std::vector<int>& csvLines = {}) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       dem::ParticleInit init;
       init.position = p.centre[i];
@@ -246,7 +247,7 @@ private:
       init.fixed = fixed;
       init.velocity = velocity;
       scene_.particles.push_back(init);
-      origins_.push_back({t.name(), t.line(key), key, i});
+      origins_.push_back({t.name(), t.line(key), key, i, csvFile, csvLines.empty() ? 0 : csvLines[i]});
     }
   }
 
@@ -316,15 +317,25 @@ private:
     const std::string name = t.string("file");
     const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : baseDir_ / name;
     dem::Packing p;
+    std::vector<int> lines;
     try {
-      p = dem::readPackingCsv(path.string(), scene_.domain.box, scene_.domain.periodic);
+      p = dem::readPackingCsv(path.string(), scene_.domain.box, scene_.domain.periodic, &lines);
     } catch (const std::exception& e) {
-      t.fail("file", std::string("cannot use this packing: ") + e.what() +
-                         " (expected a CSV file with header x,y,z,r, SI)");
+      t.fail("file", std::string("cannot use this packing: ") + e.what());
     }
-    if (p.size() == 0)
-      t.fail("file", path.string() + " holds no particles");
-    addPacking(t, "file", p, material, fixed, t.optVec3("velocity").value_or(dem::Vec3{}));
+    checkParticleCount(t, "file", static_cast<double>(p.size()));
+    addPacking(t, "file", p, material, fixed, t.optVec3("velocity").value_or(dem::Vec3{}), path.string(),
+               lines);
+  }
+
+  // A source may not make more particles than options_.maxParticles in all: a mistyped radius or
+  // cell count would otherwise exhaust the memory (or the patience) before any check could speak.
+  void checkParticleCount(const TomlTable& t, const std::string& key, double count) const {
+    const double total = count + static_cast<double>(scene_.particles.size());
+    if (!(total <= static_cast<double>(options_.maxParticles)))
+      t.fail(key, fmt::format("this source makes {:.3g} particles ({:.3g} with the sources before it); "
+                              "allowed: at most {} particles in a scene; check the radius, cells or count",
+                              count, total, options_.maxParticles));
   }
 
   void readLattice(const TomlTable& t, int material, bool fixed) {
@@ -360,6 +371,8 @@ private:
         t.declare("cell_size");
       }
       const dem::Vec3 origin = t.optVec3("origin").value_or(scene_.domain.box.lo);
+      const double perCell = kind == "sc" ? 1.0 : kind == "bcc" ? 2.0 : 4.0;
+      checkParticleCount(t, "cells", perCell * cellCounts[0] * cellCounts[1] * cellCounts[2]);
       addPacking(t, "lattice", dem::latticePacking(lattice, cells, radius, cellSize, origin), material, fixed,
                  t.optVec3("velocity").value_or(dem::Vec3{}));
     } catch (const std::invalid_argument& e) {
@@ -367,12 +380,23 @@ private:
     }
   }
 
+  // Spheres of radii uniform in R [1 - s, 1 + s] (mean volume (4/3) pi R^3 (1 + s^2)) filling
+  // `fraction` of the box.
+  static double expectedCount(const dem::Box& box, double fraction, double radius, double spread) {
+    return fraction * box.volume() /
+           (4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3) * (1.0 + spread * spread));
+  }
+
   void readRandom(const TomlTable& t, int material, bool fixed) {
-    const double porosity = t.number("porosity", NumberRange::open(0.0, 1.0));
+    // Random close packing of equal spheres has solid fraction 0.64 (Scott & Kilgour 1969, J. Phys.
+    // D 2:863): a denser target cannot be reached without overlaps, and the generator would spend
+    // its whole iteration budget (seconds) before saying so.
+    const double porosity = t.number("porosity", NumberRange::closedOpen(0.36, 1.0));
     const double radius = t.number("radius", NumberRange::positive());
     const double spread = t.numberOr("radius_spread", 0.0, {0.0, 0.9, false, true});
     const auto seed = static_cast<std::uint64_t>(t.integer("seed", 0, std::numeric_limits<long long>::max()));
     const auto [box, periodic] = region(t);
+    checkParticleCount(t, "radius", expectedCount(box, 1.0 - porosity, radius, spread));
     dem::RandomPackingOptions options;
     options.maxOverlapFraction = std::min(options.maxOverlapFraction, overlapTolerance_);
     try {
@@ -405,6 +429,7 @@ private:
       box.hi.z = box.lo.z + height;
       periodic[2] = false;
     }
+    checkParticleCount(t, "radius", expectedCount(box, fraction, radius, spread));
     const double settle = t.numberOr("settle_time", 0.0, NumberRange::nonNegative());
     try {
       addPacking(t, "source", dem::loosePacking(box, periodic, radius, spread, seed, fraction), material,

@@ -9,8 +9,9 @@
 // Particle sources ([[particles]] source = "list" | "csv" | "lattice" | "random" | "deposition")
 // are resolved here into dem::ParticleInit (lattice, random and loose packings come from
 // dem/PackingGenerator, CSV from dem/PackingIo). "deposition" also sets SceneFile::settling.
-// After all sources: every particle inside the domain and on the inner side of every wall, and
-// no pair overlapping by more than [domain] overlap_tolerance of the smaller radius.
+// After all sources, the placement check of harness/SceneChecks (finite values, inside the domain
+// and on the inner side of every wall, no duplicates, no pair overlapping by more than [domain]
+// overlap_tolerance of the smaller radius).
 #pragma once
 
 #include "dem/Scene.hpp"
@@ -65,6 +66,11 @@ struct SceneReadOptions {
   // `--set KEY=VALUE` and suite sweeps: (key path, TOML literal) applied to the parsed file
   // before it is read, so they are checked like the file's keys (harness/SceneOverrides.hpp).
   std::vector<std::pair<std::string, std::string>> overrides;
+  // Most particles all sources together may make; a source that would exceed it is refused before
+  // it is generated. 1e7 is far above every case in cases/ (a few thousand particles) and below
+  // what the DEM engine's per-particle arrays fit in a few GB; the fuzz test lowers it to keep
+  // every input fast.
+  std::size_t maxParticles = 10'000'000;
 };
 
 // Reads and validates `file`. CSV particle files are resolved relative to the scene's folder.

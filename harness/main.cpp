@@ -11,8 +11,10 @@
 //   build/release/harness/porebench permeability ... --fluid lbm --set resolution=24 --set boundary=ladd
 //   build/release/harness/porebench schema                       (every scene key: type, default, range,
 //   unit)
-// Exit codes: 0 ok, 1 the run failed, 2 bad input (nothing written), 4 --strict and a case failed.
+// Exit codes: 0 ok, 1 the run failed, 2 bad input (nothing written), 4 --strict and a case failed,
+// 130 `run` stopped by SIGINT/SIGTERM (outputs written, summary.json marked "partial").
 #include "harness/Commands.hpp"
+#include "harness/Interrupt.hpp"
 #include "harness/Output.hpp"
 #include "harness/SceneReader.hpp"
 #include "harness/Suite.hpp"
@@ -20,6 +22,8 @@
 #include <CLI/CLI.hpp>
 #include <H5Cpp.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 namespace {
@@ -36,10 +40,25 @@ std::string keyHelp(const std::string& model, const std::string& key) {
   return key;
 }
 
+// A file whose close failed (a write hit a full disk or a file-size limit) stays open in HDF5, and
+// HDF5 1.10's cleanup at exit (H5::H5Library::termH5cpp -> H5close) then crashes on it (SIGSEGV,
+// seen with Debian 12's libhdf5 1.10.8 in test Faults.AFileSizeLimitGivesAClearErrorAndNoTruncatedFile).
+// The error has been reported and the temporary removed by then, so leave without that cleanup.
+int leave(int code) {
+  if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE) > 0) {
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+  return code;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   H5::Exception::dontPrint();
+  harness::installInterruptHandler();
   std::string commandLine;
   for (int i = 0; i < argc; ++i)
     commandLine += (i ? " " : "") + std::string(argv[i]);
@@ -105,6 +124,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   permCmd->add_option("--density", perm.density, "fluid density (kg/m^3)")->check(CLI::PositiveNumber);
   permCmd->add_option("--json", perm.json, "also write the result to this JSON file");
+  permCmd->add_option("--overlap-tolerance", perm.overlapTolerance,
+                      "largest overlap of two spheres / smaller radius accepted in the packing, periodic "
+                      "images included (default 0.01, as [domain] overlap_tolerance; at most 0.5)");
   permCmd->add_option("--threads", perm.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
 
   harness::SuiteCommandOptions suite;
@@ -138,17 +160,18 @@ int main(int argc, char** argv) {
     return harness::kExitBadInput;
   }
 
+  int code = harness::kExitOk;
   if (runCmd->parsed()) {
     if (!runFluid.empty())
       run.fluid = runFluid;
-    return harness::runCommand(run);
-  }
-  if (permCmd->parsed())
-    return harness::permeabilityCommand(perm);
-  if (schemaCmd->parsed()) {
+    code = harness::runCommand(run);
+  } else if (permCmd->parsed()) {
+    code = harness::permeabilityCommand(perm);
+  } else if (schemaCmd->parsed()) {
     std::cout << harness::sceneSchemaMarkdown();
-    return harness::kExitOk;
+  } else {
+    suite.commandLine = commandLine;
+    code = harness::suiteCommand(suite);
   }
-  suite.commandLine = commandLine;
-  return harness::suiteCommand(suite);
+  return leave(code);
 }

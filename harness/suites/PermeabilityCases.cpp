@@ -272,6 +272,11 @@ CaseRun runIsolated(const PackingCase& c, const MethodSpec& m, const fs::path& w
     args.insert(args.end(), {"--resolution", fmt::format("{:g}", m.resolution), "--boundary", m.boundary,
                              "--collision", m.collision});
   }
+  // The command refuses overlaps beyond --overlap-tolerance (default 0.01); a jammed packing carries
+  // up to kJammedOverlap by construction, reported per case, so its own maximum is allowed.
+  args.insert(args.end(),
+              {"--overlap-tolerance",
+               fmt::format("{:.6g}", std::min(0.5, std::max(0.01, 1.001 * c.maxOverlapFraction)))});
   if (threads > 0)
     args.insert(args.end(), {"--threads", std::to_string(threads)});
   const ChildUsage usage = runSelf(args, err, timeoutSeconds);

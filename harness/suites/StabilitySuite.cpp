@@ -19,6 +19,8 @@
 //   dem_rayleigh_control_0p2      the same at 0.2 dt_Rayleigh as the control
 //   pnm_inertial_high_u           the inertial throat term (paper Eq. 5) at U = 20 m/s (Re ~ 3000)
 // --quick shrinks sizes and durations; the full mode runs larger systems and longer.
+// Every case states what a pass proves (runCase's `proves`, the report's second column); a new hard
+// case adds its row to run() with that sentence.
 //
 // The DEM scenes (dem_* and pnm_coupled_particles_leave_top) are files of cases/stability/, read
 // through harness/suites/CaseFiles; the full mode sets its larger sizes and longer durations as
@@ -50,6 +52,7 @@
 #include <functional>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -85,8 +88,14 @@ std::string fmtNumber(double v, int precision = 4) {
 
 // Runs `body`, which fills the case's metrics and returns the verdict; any exception that escapes is
 // a failure reported with its message (a case that expects an exception catches it itself).
-CaseResult runCase(const std::string& name, const std::string& method,
-                   const std::function<Verdict(CaseResult&)>& body, std::vector<std::string>& details) {
+// `proves` is what a pass shows, one sentence, printed in the report's table (a case without one
+// is a programming error: every hard case states what it proves).
+CaseResult runCase(const std::string& name, const std::string& method, const std::string& proves,
+                   const std::function<Verdict(CaseResult&)>& body, std::vector<std::string>& details,
+                   std::vector<std::string>& statements) {
+  if (proves.empty())
+    throw std::logic_error("stability case " + name + " states nothing it proves");
+  statements.push_back(proves);
   CaseResult c;
   c.name = name;
   c.method = method;
@@ -501,48 +510,75 @@ public:
     const bool quick = context.quick;
     SuiteResult out;
     out.suite = name();
-    std::vector<std::string> details;
-    out.cases.push_back(runCase(
-        "lbm_tau_0505_re100_trt", "lbm",
-        [&](CaseResult& c) { return lbmLowTau(c, lbm::Collision::Trt, quick); }, details));
-    out.cases.push_back(runCase(
-        "lbm_tau_0505_re100_bgk", "lbm",
-        [&](CaseResult& c) { return lbmLowTau(c, lbm::Collision::Bgk, quick); }, details));
-    out.cases.push_back(runCase("lbm_mach_rejected_units", "lbm", lbmMachRejectedUnits, details));
-    out.cases.push_back(
-        runCase("lbm_mach_rejected_permeability", "lbm", lbmMachRejectedPermeability, details));
-    out.cases.push_back(runCase(
-        "pnm_sc_coplanar", "pnm", [&](CaseResult& c) { return pnmSimpleCubic(c, quick); }, details));
-    out.cases.push_back(runCase("pnm_isolated_pore", "pnm", pnmIsolatedPore, details));
-    out.cases.push_back(runCase(
-        "pnm_inertial_high_u", "pnm", [&](CaseResult& c) { return pnmInertialHighVelocity(c, quick); },
-        details));
-    out.cases.push_back(runCase("dem_large_overlap", "dem", demLargeOverlap, details));
-    out.cases.push_back(runCase("dem_vdw_contact", "dem", demVanDerWaalsContact, details));
-    out.cases.push_back(runCase(
-        "dem_particles_leave_top", "dem", [&](CaseResult& c) { return demParticlesLeaveTop(c, quick); },
-        details));
-    out.cases.push_back(runCase(
-        "pnm_coupled_particles_leave_top", "pnm",
-        [&](CaseResult& c) { return pnmCoupledParticlesLeaveTop(c, quick); }, details));
-    out.cases.push_back(runCase(
-        "dem_rayleigh_limit", "dem", [&](CaseResult& c) { return demRayleighLimit(c, quick, 1.0); },
-        details));
-    out.cases.push_back(runCase(
-        "dem_rayleigh_control_0p2", "dem", [&](CaseResult& c) { return demRayleighLimit(c, quick, 0.2); },
-        details));
+    std::vector<std::string> details, proves;
+    auto add = [&](const std::string& name, const std::string& method, const std::string& statement,
+                   const std::function<Verdict(CaseResult&)>& body) {
+      out.cases.push_back(runCase(name, method, statement, body, details, proves));
+    };
+    add("lbm_tau_0505_re100_trt", "lbm",
+        "TRT at tau = 0.505 (nu near 0), Re = 100, through the coupled model stays finite and bounded, or "
+        "stops naming the step or is refused naming tau",
+        [&](CaseResult& c) { return lbmLowTau(c, lbm::Collision::Trt, quick); });
+    add("lbm_tau_0505_re100_bgk", "lbm",
+        "the same for BGK, the operator with the narrower stability range: finite and bounded, or a stop or "
+        "refusal that names the step or tau",
+        [&](CaseResult& c) { return lbmLowTau(c, lbm::Collision::Bgk, quick); });
+    add("lbm_mach_rejected_units", "lbm",
+        "the unit conversion refuses a peak speed of Mach 0.3 (limit 0.1, physics.md 5.6) with a message "
+        "naming the Mach number",
+        lbmMachRejectedUnits);
+    add("lbm_mach_rejected_permeability", "lbm",
+        "the permeability command's LBM path refuses or stops a drive of superficial Mach 0.19 (limit 0.1) "
+        "naming the Mach number, instead of returning a permeability",
+        lbmMachRejectedPermeability);
+    add("pnm_sc_coplanar", "pnm",
+        "the pore network solves a simple-cubic lattice, where every Delaunay cell is degenerate, to a "
+        "finite positive k whose forces balance dP A to 1e-3",
+        [&](CaseResult& c) { return pnmSimpleCubic(c, quick); });
+    add("pnm_isolated_pore", "pnm",
+        "a pore whose four throats are closed by overlapping spheres is counted as isolated and left out of "
+        "the solve, not a singular matrix",
+        pnmIsolatedPore);
+    add("pnm_inertial_high_u", "pnm",
+        "the inertial throat term (paper Eq. 5) converges at U = 20 m/s (Re ~ 3000) to a finite positive "
+        "pressure drop (its ratio to Ergun is reported, not judged)",
+        [&](CaseResult& c) { return pnmInertialHighVelocity(c, quick); });
+    add("dem_large_overlap", "dem",
+        "a 30 % initial overlap stops the DEM engine with dem::InstabilityError naming the overlap and one "
+        "of "
+        "the two particles, instead of a Hertz force far outside delta << R",
+        demLargeOverlap);
+    add("dem_vdw_contact", "dem",
+        "van der Waals at gap h = 0 is finite and equals the paper's Eq. 3 clamped at h_min within 1 %",
+        demVanDerWaalsContact);
+    add("dem_particles_leave_top", "dem",
+        "particles leaving the domain through an open top keep positions and velocities finite, or the run "
+        "stops with a diagnostic",
+        [&](CaseResult& c) { return demParticlesLeaveTop(c, quick); });
+    add("pnm_coupled_particles_leave_top", "pnm",
+        "the coupled pore network survives a bed blown out of its box (3 x its weight): it keeps solving "
+        "with a finite state, or stops naming the step and the particle or pore",
+        [&](CaseResult& c) { return pnmCoupledParticlesLeaveTop(c, quick); });
+    add("dem_rayleigh_limit", "dem",
+        "at dt = 1.0 dt_Rayleigh a settling bed stays bounded (kinetic energy <= released potential "
+        "energy, overlaps < 5 %) or stops naming the step and the particle",
+        [&](CaseResult& c) { return demRayleighLimit(c, quick, 1.0); });
+    add("dem_rayleigh_control_0p2", "dem",
+        "the same bed at the paper's 0.2 dt_Rayleigh is bounded: the control showing the limit case's "
+        "criterion can be met",
+        [&](CaseResult& c) { return demRayleighLimit(c, quick, 0.2); });
 
     std::ostringstream md;
     md << "## Cases\n\nEach case must stay finite and bounded or stop with a diagnostic that names what went "
-          "wrong. The quantity column is what decided the verdict.\n\n| case | verdict | quantity or "
-          "diagnostic "
-          "|\n|---|---|---|\n";
+          "wrong. The quantity column is what decided the verdict.\n\n| case | what a pass proves | verdict "
+          "| "
+          "quantity or diagnostic |\n|---|---|---|---|\n";
     for (std::size_t i = 0; i < out.cases.size(); ++i) {
       std::string detail = details[i];
       std::replace(detail.begin(), detail.end(), '|', '/');
       std::replace(detail.begin(), detail.end(), '\n', ' ');
-      md << "| " << out.cases[i].name << " | " << (out.cases[i].pass.value_or(false) ? "pass" : "FAIL")
-         << " | " << detail << " |\n";
+      md << "| " << out.cases[i].name << " | " << proves[i] << " | "
+         << (out.cases[i].pass.value_or(false) ? "pass" : "FAIL") << " | " << detail << " |\n";
     }
     out.markdown = md.str();
     return out;

@@ -143,10 +143,25 @@ TEST(PackingIo, BadCsvNamesLineAndProblem) {
     return std::string("no error");
   };
   EXPECT_NE(message("a,b,c\n1,2,3\n").find("bed.csv:1: expected the header"), std::string::npos);
-  EXPECT_NE(message("x,y,z,r\n1,2,3\n").find("bed.csv:2: expected 4 columns"), std::string::npos);
-  EXPECT_NE(message("x,y,z,r\n1,2,3,4\n1,2,q,4\n").find("bed.csv:3: column 3 is not a number"),
+  EXPECT_NE(message("x,y,z,r\n1,2,3\n").find("bed.csv:2: column 4 (r): missing"), std::string::npos);
+  EXPECT_NE(message("x,y,z,r\n1,2,3,4\n1,2,q,4\n").find("bed.csv:3: column 3 (z): 'q' is not a number"),
             std::string::npos);
-  EXPECT_NE(message("x,y,z,r\n1,2,3,0\n").find("bed.csv:2: radius must be positive"), std::string::npos);
+  EXPECT_NE(message("x,y,z,r\n1,2,3,0\n").find("bed.csv:2: column 4 (r): radius 0 is not positive"),
+            std::string::npos);
+  EXPECT_NE(message("x,y,z,r\n1,nan,3,1\n").find("bed.csv:2: column 2 (y): 'nan' is not finite"),
+            std::string::npos);
+  EXPECT_NE(message("").find("bed.csv:0: empty file"), std::string::npos);
+  EXPECT_NE(message("x,y,z,r\n\n").find("no spheres after the header"), std::string::npos);
+  EXPECT_NE(message(std::string("x,y,z,r\n1,2\0,3,1\n", 17))
+                .find("bed.csv:2: column 4: byte 0x00: not a text file"),
+            std::string::npos);
+  // The control: a good file with blank lines and spaces is read, with each sphere's line.
+  std::stringstream good("x, y, z, r\n\n1,2,3,0.5\n 4 , 5 , 6 , 0.25 \n");
+  std::vector<int> lines;
+  const dem::Packing p = dem::readPackingCsv(good, "bed.csv", box, {}, &lines);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(lines, (std::vector<int>{3, 4}));
+  EXPECT_EQ(p.radius[1], 0.25);
 }
 
 } // namespace
