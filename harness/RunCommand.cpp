@@ -39,6 +39,7 @@ std::size_t stepsFor(double seconds, double dt) {
 } // namespace
 
 int runCommand(const RunCommandOptions& o) {
+  installInterruptHandler();
   const int threads = applyThreads(o.threads);
   SceneFile file;
   std::unique_ptr<dem::Simulation> sim;

@@ -58,7 +58,7 @@ int leave(int code) {
 
 int main(int argc, char** argv) {
   H5::Exception::dontPrint();
-  harness::installInterruptHandler();
+  harness::ignoreFileSizeSignal();
   std::string commandLine;
   for (int i = 0; i < argc; ++i)
     commandLine += (i ? " " : "") + std::string(argv[i]);
