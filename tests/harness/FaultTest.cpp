@@ -4,8 +4,9 @@
 //   temporaries of the killed process (hidden ".NAME.tmp-PID") are not outputs and are counted;
 // - SIGINT stops the run at a step boundary: exit 130, a message, summary.json marked "partial"
 //   with the step reached, result.h5 complete;
-// - a file-size limit (`ulimit -f`, as a full disk) makes the write fail with a clear error and
-//   leaves no truncated file, through the binary (result.h5) and through writeTextAtomically.
+// - a full disk (a 512 KiB tmpfs, where the test may mount one) and a file-size limit
+//   (`ulimit -f`) make the write fail with a clear error and leave no truncated file, through the
+//   binary (result.h5) and through writeTextAtomically.
 #include "harness/Interrupt.hpp"
 #include "harness/Json.hpp"
 #include "harness/Output.hpp"
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -274,6 +276,34 @@ TEST(Faults, AFileSizeLimitGivesAClearErrorAndNoTruncatedFile) {
       EXPECT_FALSE(temporary(e.path())) << e.path();
       EXPECT_EQ(incomplete(e.path(), 15 * 15 * 15), "") << e.path();
     }
+  fs::remove_all(dir);
+}
+
+TEST(Faults, AFullDiskGivesAClearErrorAndNoTruncatedFile) {
+  // A 512 KiB tmpfs as the output disk (needs root and mount permission; skipped otherwise).
+  H5::Exception::dontPrint();
+  const fs::path dir = scratch("full_disk");
+  const fs::path disk = dir / "disk";
+  fs::create_directories(disk);
+  if (std::system(("mount -t tmpfs -o size=512k tmpfs " + disk.string() + " 2>/dev/null").c_str()) != 0) {
+    fs::remove_all(dir);
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root, or no permission)";
+  }
+  std::ofstream(dir / "bed.toml") << latticeScene("0.00003");
+  const fs::path out = disk / "out";
+  const pid_t pid =
+      spawn({"run", (dir / "bed.toml").string(), "--out", out.string(), "--threads", "1"}, dir / "run.log");
+  const int code = waitFor(pid, 300.0);
+  const std::string log = slurp(dir / "run.log");
+  EXPECT_EQ(code, 1) << log;
+  EXPECT_NE(log.find("result.h5 failed"), std::string::npos) << log;
+  EXPECT_NE(log.find("No space left on device"), std::string::npos) << log;
+  if (fs::exists(out))
+    for (const auto& e : fs::directory_iterator(out)) {
+      EXPECT_FALSE(temporary(e.path())) << e.path();
+      EXPECT_EQ(incomplete(e.path(), 15 * 15 * 15), "") << e.path();
+    }
+  std::system(("umount " + disk.string()).c_str());
   fs::remove_all(dir);
 }
 
