@@ -40,6 +40,7 @@ struct PermeabilityCommandOptions {
   std::filesystem::path json; // empty: print only
   std::filesystem::path out;  // views for ParaView (network.xdmf or lattice.xdmf); empty: none
   int threads = 0;
+  double overlapTolerance = 0.01; // largest overlap of two spheres / smaller radius (as [domain])
 };
 int permeabilityCommand(const PermeabilityCommandOptions& options);
 

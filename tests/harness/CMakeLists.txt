@@ -1,7 +1,7 @@
 # Harness unit tests (LABELS unit): scene errors and overrides, every case file under cases/ (and
 # the [pnm] and [lbm] scenes of cases/fluid/ run and checked), the real `porebench` binary (exit codes, nothing
 # written on bad input, output files), summary.json round-trip, atomic writes, self-contained reports.
-add_executable(harness_tests SceneReaderTest.cpp SchemaTest.cpp SceneOverridesTest.cpp CaseFilesTest.cpp CliTest.cpp OutputTest.cpp ReportTest.cpp MetricsTest.cpp ExpandedBedTest.cpp ProgressTest.cpp StatisticsTest.cpp CellStatisticsTest.cpp)
+add_executable(harness_tests SceneReaderTest.cpp SchemaTest.cpp SceneOverridesTest.cpp CaseFilesTest.cpp CliTest.cpp InputChecksTest.cpp FaultTest.cpp OutputTest.cpp ReportTest.cpp MetricsTest.cpp ExpandedBedTest.cpp ProgressTest.cpp StatisticsTest.cpp CellStatisticsTest.cpp)
 target_link_libraries(harness_tests PRIVATE porebench_harness porebench_options GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE POREBENCH_EXE="$<TARGET_FILE:porebench>")
 add_dependencies(harness_tests porebench)
@@ -32,3 +32,9 @@ add_test(NAME Report.InABrowser
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:porebench>
                  ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(Report.InABrowser PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The bounded fuzz test (LABELS fuzz, fixed seed and corpus, well under a minute): mutated scenes
+# through the reader, mutated packings and options through the permeability input path.
+add_executable(harness_fuzz_tests FuzzTest.cpp)
+target_link_libraries(harness_fuzz_tests PRIVATE porebench_harness porebench_options GTest::gtest_main)
+gtest_discover_tests(harness_fuzz_tests PROPERTIES LABELS fuzz)
