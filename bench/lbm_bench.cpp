@@ -165,7 +165,6 @@ void BM_LbmMovingParticles(benchmark::State& state) {
   c.tau = 0.6;
   c.magic = 0.25;
   c.boundaryLaw = lbm::BoundaryLaw::Bouzidi;
-  c.dampSandwichedNodes = true; // as lbm::LbmFluidModel runs it
   auto solver = lbm::Solver::create(c);
   solver->geometry().buildWallLinks();
   solver->setRemapEachStep(true);

@@ -22,6 +22,7 @@ struct ParticleStateView {
   std::span<const Vec3> angularVelocity; // rad/s
   std::span<const double> radius;        // m
   double time = 0.0;                     // s
+  std::span<const double> mass;          // kg; empty where the caller does not know it
 };
 
 class FluidModel {

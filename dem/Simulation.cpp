@@ -220,7 +220,7 @@ struct Simulation::Impl {
       refreshCache();
       previousExternalForce = store.externalForce;
       previousExternalTorque = store.externalTorque;
-      ParticleStateView view{cx, cv, cw, cr, time};
+      ParticleStateView view{cx, cv, cw, cr, time, cm};
       fluid->exchange(view, store.externalForce, store.externalTorque);
       // The new force already acts in this step's first half kick (force holds the old one).
       for (std::size_t i = 0; i < store.size(); ++i) {
@@ -374,7 +374,7 @@ std::span<const int> Simulation::materials() const {
 
 ParticleStateView Simulation::stateView() const {
   impl_->refreshCache();
-  return ParticleStateView{impl_->cx, impl_->cv, impl_->cw, impl_->cr, impl_->time};
+  return ParticleStateView{impl_->cx, impl_->cv, impl_->cw, impl_->cr, impl_->time, impl_->cm};
 }
 
 Packing Simulation::packing() const {

@@ -2,6 +2,7 @@
 #include "lbm/LbmFluidModel.hpp"
 
 #include "lbm/Lattice.hpp"
+#include "lbm/Lubrication.hpp"
 #include "lbm/Solver.hpp"
 #include "lbm/Units.hpp"
 
@@ -16,6 +17,8 @@ namespace lbm {
 LbmFluidModel::LbmFluidModel(const LbmFluidConfig& c, std::ostream* log) : config_(c) {
   if (!(c.density > 0.0) || !(c.viscosity > 0.0))
     throw std::invalid_argument("lbm: fluid density and viscosity must be > 0");
+  if (!(c.maxMassChange > 0.0))
+    throw std::invalid_argument("lbm: max_mass_change must be > 0");
   if (!(c.maxLatticeSpeed > 0.0) || !(c.healthEvery > 0))
     throw std::invalid_argument("lbm: the health check needs maxLatticeSpeed > 0 and healthEvery > 0");
   const Lattice lattice = makeLattice(c.box, c.periodic, c.diameter, c.options.resolution, c.resolutionKey);
@@ -44,7 +47,6 @@ LbmFluidModel::LbmFluidModel(const LbmFluidConfig& c, std::ostream* log) : confi
   cfg.boundaryLaw = c.options.boundaryLaw;
   cfg.tau = c.options.tau;
   cfg.magic = c.options.magic;
-  cfg.dampSandwichedNodes = c.dampSandwichedNodes;
   solver_ = Solver::create(cfg);
   for (int a = 0; a < 3; ++a) {
     if (c.periodic[a])
@@ -84,6 +86,18 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
     spheres[p].velocity = state.velocity[p] * toLu;
     spheres[p].angularVelocity = state.angularVelocity[p] * units_->dt();
   }
+  std::vector<LubricationSphere> lubricated;
+  if (config_.lubrication) {
+    const double massToLu = 1.0 / (config_.density * std::pow(units_->dx(), 3));
+    lubricated.resize(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      lubricated[p].centre = spheres[p].centre;
+      lubricated[p].radius = spheres[p].radius;
+      lubricated[p].velocity = spheres[p].velocity;
+      lubricated[p].angularVelocity = spheres[p].angularVelocity;
+      lubricated[p].mass = p < state.mass.size() ? state.mass[p] * massToLu : 0.0;
+    }
+  }
   if (steps_ == 0 && config_.developFlowMaxSteps > 0) {
     std::vector<LatticeSphere> atRest = spheres;
     for (LatticeSphere& s : atRest)
@@ -91,17 +105,14 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
     developFlow(std::move(atRest), state.time);
   }
   solver_->setParticles(std::move(spheres));
-  if (steps_ == 0)
+  if (steps_ == 0) {
     solver_->mapParticles(); // the initial covering is not a force
+    referenceMass_ = solver_->fluidMass();
+  }
   solver_->step();
   ++steps_;
-  if (config_.massCorrectionEvery > 0 && steps_ % config_.massCorrectionEvery == 0) {
-    const double fluidCells = static_cast<double>(solver_->geometry().fluidCellCount());
-    const double deficit = 1.0 - solver_->fluidMass() / fluidCells;
-    solver_->addUniformDensity(deficit);
-    massAdded_ += deficit * fluidCells;
-  }
   if (steps_ % config_.healthEvery == 0) {
+    checkMass(state.time);
     try {
       solver_->checkHealth(config_.maxLatticeSpeed);
     } catch (const DivergenceError& e) {
@@ -118,6 +129,20 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
     previousForce_ = f; // first step: nothing to average with
     previousTorque_ = t;
   }
+  std::vector<dem::Vec3> lubForce(config_.lubrication ? n : 0), lubTorque(config_.lubrication ? n : 0);
+  if (config_.lubrication) {
+    LubricationConfig lc;
+    lc.normalCutoff = config_.lubricationNormalCutoff;
+    lc.tangentialCutoff = config_.lubricationTangentialCutoff;
+    lc.minGapFraction = config_.lubricationMinGap;
+    lc.viscosity = units_->latticeViscosity();
+    lc.cells = {cells_[0], cells_[1], cells_[2]};
+    lc.periodic = config_.periodic;
+    const LubricationStats st = addLubrication(lubricated, lc, lubForce, lubTorque);
+    lubricationPairsMax_ = std::max(lubricationPairsMax_, st.pairs);
+    lubricationPairSteps_ += st.pairs;
+    lubricationMinGap_ = std::min(lubricationMinGap_, st.minGap);
+  }
   for (std::size_t p = 0; p < n; ++p) {
     dem::Vec3 fl = f[p], tl = t[p];
     if (average) {
@@ -126,6 +151,10 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
       previousForce_[p] = f[p];
       previousTorque_[p] = t[p];
     }
+    if (config_.lubrication) {
+      fl += lubForce[p];
+      tl += lubTorque[p];
+    }
     force[p] = fl * units_->forceToSi(1.0);
     torque[p] = tl * units_->torqueToSi(1.0);
     if (config_.addGradientForce) {
@@ -133,6 +162,22 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
       force[p] += config_.bodyForce * (4.0 / 3.0 * M_PI * r * r * r);
     }
   }
+}
+
+void LbmFluidModel::checkMass(double time) {
+  const double change = solver_->fluidMass() / referenceMass_ - 1.0;
+  maxMassChangeSeen_ = std::max(maxMassChangeSeen_, std::fabs(change));
+  if (std::fabs(change) <= config_.maxMassChange)
+    return;
+  std::ostringstream m;
+  m << "lbm: the fluid mass changed by " << 100.0 * change << " % (limit " << 100.0 * config_.maxMassChange
+    << " %) at step " << steps_ << ", t = " << time << " s; the refill ledger holds "
+    << 100.0 * solver_->pendingMass() / referenceMass_
+    << " % of it. Likely fix: the particles cover and uncover more lattice nodes per step than the "
+       "refilling can give back (raise "
+    << config_.resolutionKey << " or lower the particle speed), or the fluid is compressed (lower the flow "
+    << "velocity: Mach " << maxMachSeen_ << ")";
+  throw DivergenceError(m.str());
 }
 
 // Flows through packings run locally several times faster than their mean; in the periodic cell
@@ -215,9 +260,16 @@ std::vector<std::pair<std::string, double>> LbmFluidModel::diagnostics() const {
           {"particle_links", static_cast<double>(solver_->geometry().particleLinks().size())},
           {"mean_fluid_density_change",
            solver_->fluidMass() / static_cast<double>(solver_->geometry().fluidCellCount()) - 1.0},
-          {"mass_added_fraction", massAdded_ / solver_->fluidMass()},
+          {"mass_change_fraction", referenceMass_ > 0.0 ? solver_->fluidMass() / referenceMass_ - 1.0 : 0.0},
+          {"mass_change_max_fraction", maxMassChangeSeen_},
+          {"mass_ledger_fraction", referenceMass_ > 0.0 ? solver_->pendingMass() / referenceMass_ : 0.0},
+          {"bounce_back_mass_shift_fraction",
+           referenceMass_ > 0.0 ? solver_->bounceBackMassShift() / referenceMass_ : 0.0},
           {"develop_flow_steps", static_cast<double>(developSteps_)},
-          {"develop_flow_converged", developConverged_ ? 1.0 : 0.0}};
+          {"develop_flow_converged", developConverged_ ? 1.0 : 0.0},
+          {"lubrication_pairs_max", static_cast<double>(lubricationPairsMax_)},
+          {"lubrication_pairs_mean", steps_ > 0 ? static_cast<double>(lubricationPairSteps_) / steps_ : 0.0},
+          {"lubrication_min_gap_lu", lubricationMinGap_ < 1e29 ? lubricationMinGap_ : -1.0}};
 }
 
 } // namespace lbm

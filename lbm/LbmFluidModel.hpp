@@ -22,20 +22,20 @@
 // (measured in the periodic 7.5 d_p cell at Re = 0.1 and 8 cells per diameter: |u| of one gap node
 // 0.06 -> 0.30 lu in 500 steps, with the Ladd and with the Bouzidi law). Averaging two consecutive
 // steps removes the period-2 part of the force and breaks the feedback; the steady force is unchanged.
-// At low viscosity (tau 0.52, Re = 10 in the cell) that was not enough: a node between spheres
-// 0.19 and 0.70 lu away diverged after ~1100 coupled steps. So the mode itself is damped too
-// (dampSandwichedNodes, lbm/Solver.cpp): the two bounced populations streaming into a node with
-// links on both sides of one direction pair are replaced by their mean (no momentum along the
-// pair, mass kept, the momentum handed to the two spheres).
+// A damping of such nodes (their two bounced populations replaced by their mean) was on here
+// before; it erased the common wall velocity of the two surfaces (not Galilean-invariant) and is
+// gone: the sub-grid lubrication below carries the physics of the gaps instead (docs/lbm.md).
 //
-// Mass correction (massCorrectionEvery > 0): moving boundaries do not conserve fluid mass. A node
-// a sphere covers takes its (front, compressed) density away, the node it uncovers is refilled at
-// the (rear, lower) density of its neighbours, and Bouzidi's interpolated bounce-back is not
-// mass-conserving either; in the periodic 7.5 d_p cell at Re = 1 and 8 cells per diameter the mean
-// fluid density fell by 10 % (Ladd) to 15 % (Bouzidi) in 1700 steps, which lowers the pressure and
-// with it the drag. Every massCorrectionEvery steps the deficit of the mean fluid density from the
-// reference 1 is added back uniformly (delta w_i on every fluid population: momentum unchanged),
-// the usual global correction; the total added is reported (diagnostics, mass_added_fraction).
+// Mass (maxMassChange): the particle boundary keeps the fluid mass (lbm/Solver.hpp step 1 and 2:
+// the covered mass is refilled where the particle uncovers, each particle's bounce-back is
+// mass-conserving); no global correction is applied. The fluid mass is compared with its value
+// after the initial mapping at every health check; a change above maxMassChange (relative) stops
+// the run with a DivergenceError naming the step, the ledger and the likely fix. The change and the
+// ledger are reported (diagnostics: mass_change_fraction, mass_ledger_fraction).
+//
+// Lubrication (lubrication, on by default): the sub-grid correction of lbm/Lubrication.hpp is added
+// to the force and torque of each step after the two-step average (it is smooth in time and
+// integrated implicitly per pair, with the particle masses from the DEM's state view).
 //
 // Initial flow (developFlowMaxSteps > 0): before the first coupled step the lattice runs with the
 // particles held at rest at their initial positions (no re-mapping) until the mean fluid speed
@@ -82,12 +82,16 @@ struct LbmFluidConfig {
   int healthEvery = 50; // steps between NaN/Mach checks
   double maxLatticeSpeed = 0.3 / 1.7320508075688772; // |u| (lu) that stops the run: Mach 0.3
   bool averageForceOverTwoSteps = true;              // Ladd 1994, see the header comment
-  int massCorrectionEvery = 10;
-  bool dampSandwichedNodes = true;       // SolverConfig::dampSandwichedNodes (sub-cell gaps)
-  long long developFlowMaxSteps = 0;     // steps; 0 = start from fluid at rest
-  double developFlowTolerance = 1e-3;    // relative change of the mean fluid speed over 50 steps
-  long long developFlowRampSteps = 1000; // the body force rises linearly over these steps // steps; 0 = no
-                                         // mass correction
+  double maxMassChange = 0.01;                       // relative change of the fluid mass that stops the run
+  long long developFlowMaxSteps = 0;                 // steps; 0 = start from fluid at rest
+  double developFlowTolerance = 1e-3;                // relative change of the mean fluid speed over 50 steps
+  long long developFlowRampSteps = 1000;             // the body force rises linearly over these steps
+  // Sub-grid lubrication (lbm/Lubrication.hpp, Nguyen and Ladd 2002): on, cut-offs in lattice
+  // spacings, the gap floor as a fraction of the reduced radius.
+  bool lubrication = true;
+  double lubricationNormalCutoff = 2.0 / 3.0;
+  double lubricationTangentialCutoff = 0.5;
+  double lubricationMinGap = 0.01;
   // Scene keys named in error messages.
   std::string tauKey = "[lbm] tau";
   std::string resolutionKey = "[lbm] resolution";
@@ -116,7 +120,8 @@ public:
   dem::Vec3 meanFluidVelocity() const override;
   // Numbers worth reporting after a run: tau, cells per diameter, lattice size, steps, dt, the
   // largest fluid speed seen at the health checks (as a Mach number), particle links, the change of the mean
-  // fluid density from 1 and the mass the correction added, as a fraction of the fluid mass.
+  // fluid density from 1, the change of the fluid mass and the mass held by the refill ledger (both
+  // as fractions of the initial fluid mass), and what the lubrication did.
   std::vector<std::pair<std::string, double>> diagnostics() const override;
 
 private:
@@ -130,10 +135,15 @@ private:
   int cells_[3] = {0, 0, 0};
   long long steps_ = 0;
   double maxMachSeen_ = 0.0;
-  double massAdded_ = 0.0; // lattice units, sum of the corrections
+  double referenceMass_ = 0.0; // lattice units, after the initial mapping
+  double maxMassChangeSeen_ = 0.0;
+  void checkMass(double time);
   long long developSteps_ = 0;
   bool developConverged_ = false;
   std::vector<dem::Vec3> previousForce_, previousTorque_; // lattice units, last step
+  long long lubricationPairsMax_ = 0;                     // most pairs inside a cut-off in one step
+  long long lubricationPairSteps_ = 0;                    // sum over steps of the pairs
+  double lubricationMinGap_ = 1e30;                       // smallest gap seen, lu
 };
 
 } // namespace lbm

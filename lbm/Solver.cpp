@@ -88,10 +88,19 @@ public:
         }
   }
 
+  double pendingMass() const override {
+    double m = 0.0;
+    for (double v : pendingMass_)
+      m += v;
+    return m;
+  }
+  double bounceBackMassShift() const override { return bounceMassShift_; }
+
   void mapParticles() override {
     force_.assign(spheres_.size(), dem::Vec3{});
     torque_.assign(spheres_.size(), dem::Vec3{});
     remap();
+    pendingMass_.assign(spheres_.size(), 0.0); // a new geometry, not a motion (Solver.hpp)
   }
 
   void step() override {
@@ -148,16 +157,6 @@ public:
       jz += s.density * s.velocity.z;
     }
     return {jx, jy, jz};
-  }
-
-  void addUniformDensity(double delta) override {
-    const auto& own = geometry_.owners();
-    const long long n = static_cast<long long>(shape_.cells);
-#pragma omp parallel for schedule(static) if (shape_.cells >= parallelCells)
-    for (long long c = 0; c < n; ++c)
-      if (own[c] == Geometry::Fluid)
-        for (int i = 0; i < Q; ++i)
-          src_.pop(i)[c] += Real_T(w[i] * delta);
   }
 
   double maxSpeed() const override {
@@ -220,15 +219,20 @@ private:
 
   void remap() {
     geometry_.mapParticles(spheres_, config_.boundaryLaw);
-    // Covered: the node's fluid momentum goes to the particle (Aidun, Lu and Ding 1998).
+    // Covered: the node's fluid momentum goes to the particle (Aidun, Lu and Ding 1998), and its
+    // mass to the particle's ledger (pendingMass_), to be given back where the particle uncovers.
+    const std::size_t np = spheres_.size();
+    pendingMass_.resize(np, 0.0);
     for (const Geometry::Change& ch : geometry_.covered()) {
       const CellState s = stateOf(ch.cell);
       const dem::Vec3 j = s.velocity * s.density;
       force_[ch.particle] += j;
       torque_[ch.particle] += dem::cross(ch.arm, j);
+      pendingMass_[ch.particle] += s.density;
     }
-    // Uncovered: refill with f_eq(mean density of the old fluid neighbours, wall velocity) and
-    // take that momentum from the particle.
+    // Uncovered: refill with f_eq(rho, wall velocity), rho the mean density of the old fluid
+    // neighbours plus the particle's ledger share, and take that momentum from the particle
+    // (docs/lbm.md, 'Mass': the mass a particle covered at its front comes back at its rear).
     const auto& unc = geometry_.uncovered();
     std::vector<std::uint32_t> fresh;
     fresh.reserve(unc.size());
@@ -236,82 +240,93 @@ private:
       fresh.push_back(ch.cell);
     std::sort(fresh.begin(), fresh.end());
     std::vector<double> rhoMean(unc.size(), 1.0);
+    std::vector<double> refilled(np, 0.0), count(np, 0.0);
+    const auto owned = [&](std::int32_t p) { return p >= 0 && static_cast<std::size_t>(p) < np; };
     for (std::size_t k = 0; k < unc.size(); ++k) {
       const std::uint32_t c = unc[k].cell;
       const int x = static_cast<int>(c % shape_.sx);
       const int y = static_cast<int>((c / shape_.sx) % shape_.ny);
       const int z = static_cast<int>(c / (static_cast<std::size_t>(shape_.sx) * shape_.ny));
       double sum = 0.0;
-      int count = 0;
+      int n = 0;
       for (int i = 1; i < Q; ++i) {
         std::uint32_t nb;
         if (!geometry_.neighbour(x, y, z, i, nb) || geometry_.owner(nb) != Geometry::Fluid ||
             std::binary_search(fresh.begin(), fresh.end(), nb))
           continue;
         sum += stateOf(nb).density;
-        ++count;
+        ++n;
       }
-      if (count > 0)
-        rhoMean[k] = sum / count;
+      if (n > 0)
+        rhoMean[k] = sum / n;
+      if (owned(unc[k].particle)) {
+        refilled[unc[k].particle] += rhoMean[k];
+        count[unc[k].particle] += 1.0;
+      }
+    }
+    // Share of the ledger per refilled node, limited to refillShareLimit in density so that a
+    // large debt is paid over several steps instead of as a pressure spike.
+    std::vector<double> share(np, 0.0);
+    for (std::size_t p = 0; p < np; ++p) {
+      if (count[p] == 0.0)
+        continue;
+      share[p] = std::clamp((pendingMass_[p] - refilled[p]) / count[p], -refillShareLimit, refillShareLimit);
+      pendingMass_[p] -= refilled[p] + share[p] * count[p];
     }
     for (std::size_t k = 0; k < unc.size(); ++k) {
       const auto& ch = unc[k];
       dem::Vec3 u;
-      if (ch.particle >= 0 && static_cast<std::size_t>(ch.particle) < spheres_.size())
+      double rho = rhoMean[k];
+      if (owned(ch.particle)) {
         u = wallVelocity(ch.particle, ch.arm);
+        rho += share[ch.particle];
+      }
       for (int i = 0; i < Q; ++i)
-        src_.pop(i)[ch.cell] = Real_T(equilibrium(i, rhoMean[k], u));
-      if (ch.particle >= 0 && static_cast<std::size_t>(ch.particle) < spheres_.size()) {
-        const dem::Vec3 j = u * rhoMean[k];
+        src_.pop(i)[ch.cell] = Real_T(equilibrium(i, rho, u));
+      if (owned(ch.particle)) {
+        const dem::Vec3 j = u * rho;
         force_[ch.particle] -= j;
         torque_[ch.particle] -= dem::cross(ch.arm, j);
       }
     }
   }
 
-  // A fluid node with particle links on both sides of one direction pair (i, ibar) sits in a
-  // sub-cell gap: the bounce-back reverses its momentum along c_i every step and the collision
-  // cannot damp it (LbmFluidModel.hpp). The two bounced populations that stream into it are set to
-  // their mean: no momentum along the pair, mass kept. The momentum the node loses goes to the two
-  // spheres, half each, with the torque about their centres taken at the solid nodes (the wall
-  // velocity term of the correction is dropped: |u_w| << 1).
-  void dampSandwichedPairs(const std::vector<Link>& links, std::vector<double>& acc) {
-    const std::int32_t np = static_cast<std::int32_t>(spheres_.size());
-    for (const Link& l : links) {
-      const int i = l.dir, o = opposite(i);
-      if (i > o || !(geometry_.particleLinkDirections(l.fluid) & (1u << o)))
-        continue;
-      const dem::Vec3 xf = cellPosition(l.fluid);
-      std::uint32_t other;
-      if (!geometry_.neighbour(int(xf.x), int(xf.y), int(xf.z), o, other))
-        continue;
-      const std::int32_t p2 = geometry_.owner(other);
-      if (p2 < 0 || p2 >= np || l.owner < 0 || l.owner >= np)
-        continue;
-      Real_T& b1 = src_.pop(o)[l.solid]; // streams into the node as f_ibar
-      Real_T& b2 = src_.pop(i)[other];   // streams into the node as f_i
-      const double mean = 0.5 * (double(b1) + double(b2));
-      const dem::Vec3 c = velocityVector(i);
-      const dem::Vec3 f1 = c * (mean - double(b1)), f2 = -c * (mean - double(b2));
-      b1 = Real_T(mean);
-      b2 = Real_T(mean);
-      const auto add = [&](std::int32_t p, const dem::Vec3& f, std::uint32_t solidCell) {
-        dem::Vec3 arm = cellPosition(solidCell) - spheres_[p].centre;
-        const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
-        for (int a = 0; a < 3; ++a)
-          if (geometry_.periodic(a))
-            arm[a] -= n[a] * std::round(arm[a] / n[a]);
-        addForceAndTorque(acc.data() + 6 * p, f, dem::cross(arm, f));
-      };
-      add(l.owner, f1, l.solid);
-      add(p2, f2, other);
+  // Mass kept by the particle boundary (docs/lbm.md, 'Mass'). The bounce-back of one particle
+  // changes the fluid mass by sum over its links of (b - f_i): Bouzidi's interpolation does not
+  // conserve it, and the moving-wall term -6 w_i c_i.u_w sums to zero only on a closed smooth
+  // surface, not on the staircase of links, while a rigid surface carries no net flux. So every
+  // returning population of particle p is shifted by -delta_p = -(sum (b - f_i)) / links_p, which
+  // makes each particle's bounce-back exactly mass-conserving; the shift's momentum,
+  // -delta_p (c_i + u_w) per link, stays in the momentum exchange. acc holds 8 values per particle
+  // (force, torque, mass change, link count) from bounceBack.
+  void conserveMassPerParticle(const std::vector<Link>& links, std::vector<double>& acc) {
+    const auto& own = geometry_.owners();
+    const std::size_t np = spheres_.size();
+    if (np == 0 || links.empty())
+      return;
+    std::vector<double> delta(np, 0.0);
+    for (std::size_t p = 0; p < np; ++p) {
+      if (acc[8 * p + 7] > 0.0)
+        delta[p] = acc[8 * p + 6] / acc[8 * p + 7];
+      bounceMassShift_ += std::fabs(acc[8 * p + 6]);
     }
-  }
-
-  // Lattice coordinates (x, y, z) of a cell index.
-  dem::Vec3 cellPosition(std::uint32_t c) const {
-    return {double(c % shape_.sx), double((c / shape_.sx) % shape_.ny),
-            double(c / (static_cast<std::size_t>(shape_.sx) * shape_.ny))};
+    const long long nl = static_cast<long long>(links.size());
+    double* accp = acc.data();
+    const std::size_t accn = 8 * np;
+#pragma omp parallel for schedule(static) reduction(+ : accp[:accn]) if (nl >= 200000)
+    for (long long k = 0; k < nl; ++k) {
+      const Link& l = links[k];
+      if (own[l.fluid] != Geometry::Fluid)
+        continue;
+      const double d = delta[l.owner];
+      if (d == 0.0)
+        continue;
+      const int i = l.dir, o = opposite(i);
+      Real_T& slot = src_.pop(o)[l.solid];
+      slot = Real_T(double(slot) - d);
+      const dem::Vec3 f = -(velocityVector(i) + wallVelocity(l.owner, l.arm)) * d;
+      addForceAndTorque(accp + 8 * l.owner, f, dem::cross(l.arm, f));
+    }
   }
 
   // Step 2 of Solver.hpp: bounced populations into the solid slots, and momentum exchange.
@@ -321,7 +336,7 @@ private:
     const auto& own = geometry_.owners();
     const std::size_t np = particles ? spheres_.size() : 0;
     const long long nl = static_cast<long long>(links.size());
-    std::vector<double> acc(6 * np + 3, 0.0);
+    std::vector<double> acc(8 * np + 3, 0.0); // per particle: force, torque, mass change, links
     double* accp = acc.data();
     const std::size_t accn = acc.size();
 #pragma omp parallel for schedule(static) reduction(+ : accp[:accn]) if (nl >= 200000)
@@ -349,7 +364,9 @@ private:
       src_.pop(o)[l.solid] = Real_T(b);
       if (particles) {
         const dem::Vec3 f = (c - uw) * fi + (c + uw) * b;
-        addForceAndTorque(accp + 6 * l.owner, f, dem::cross(l.arm, f));
+        addForceAndTorque(accp + 8 * l.owner, f, dem::cross(l.arm, f));
+        accp[8 * l.owner + 6] += b - fi;
+        accp[8 * l.owner + 7] += 1.0;
       } else {
         const dem::Vec3 f = c * (fi + b);
         accp[0] += f.x;
@@ -357,12 +374,12 @@ private:
         accp[2] += f.z;
       }
     }
-    if (particles && config_.dampSandwichedNodes)
-      dampSandwichedPairs(links, acc);
+    if (particles)
+      conserveMassPerParticle(links, acc);
     if (particles) {
       for (std::size_t p = 0; p < np; ++p) {
-        force_[p] += dem::Vec3{acc[6 * p], acc[6 * p + 1], acc[6 * p + 2]};
-        torque_[p] += dem::Vec3{acc[6 * p + 3], acc[6 * p + 4], acc[6 * p + 5]};
+        force_[p] += dem::Vec3{acc[8 * p], acc[8 * p + 1], acc[8 * p + 2]};
+        torque_[p] += dem::Vec3{acc[8 * p + 3], acc[8 * p + 4], acc[8 * p + 5]};
       }
     } else {
       wallForce_ += dem::Vec3{acc[0], acc[1], acc[2]};
@@ -405,9 +422,12 @@ private:
       }
   }
 
+  static constexpr double refillShareLimit = 0.01; // density, per refilled node and step
   PdfField<Real_T> src_, dst_;
   Coll_T<Real_T> coll_;
   SweepBuffers<Real_T> buffers_;
+  std::vector<double> pendingMass_; // per particle: covered mass not yet refilled (lu)
+  double bounceMassShift_ = 0.0;    // sum over steps and particles of |sum (b - f_i)| (lu)
 };
 
 } // namespace

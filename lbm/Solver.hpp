@@ -13,8 +13,9 @@
 //
 // One step, in order (the lattice holds post-collision populations f*):
 //  1. mapParticles (moving particles only): newly covered cells give their fluid momentum to the
-//     particle; uncovered cells are refilled with f_eq(rho_mean of fluid neighbours, u_wall)
-//     (Aidun, Lu and Ding 1998) and the particle loses that momentum; links are rebuilt.
+//     particle and their mass to its ledger; uncovered cells are refilled with
+//     f_eq(rho_mean of fluid neighbours + ledger share, u_wall) (Aidun, Lu and Ding 1998) and the
+//     particle loses that momentum; links are rebuilt.
 //  2. For every link (x_f, i, x_s = x_f + c_i) the bounced population
 //     f_ibar(x_f, t+1) is written into the solid node's slot src(x_s, ibar), which is exactly
 //     the value the pull at x_f reads. Ladd 1994: f_i*(x_f) - 6 w_i rho0 c_i.u_w. Bouzidi,
@@ -22,7 +23,9 @@
 //     or f_ibar*(x_f) (q >= 1/2), falling back to Ladd when x_f - c_i is not fluid.
 //     Momentum exchange per link, Galilean-invariant form of Wen et al. 2014 (J. Comput. Phys.
 //     266:161, Eq. as in physics.md 5.3): F = (c_i - u_w) f_i* + (c_i + u_w) f_ibar(t+1);
-//     torque (x_w - X_p) x F. (For u_w = 0 this is the Ladd/Mei form.)
+//     torque (x_w - X_p) x F. (For u_w = 0 this is the Ladd/Mei form.) Then each particle's
+//     bounced populations are shifted by one constant so that its bounce-back conserves mass
+//     (Solver.cpp conserveMassPerParticle).
 //  3. Pull stream-collide over the whole box (walls and particle interiors included; their
 //     values are never read by fluid nodes except through the slots written in 2).
 //  4. Open planes (non-periodic flow axis): every population of the inlet/outlet plane is set
@@ -56,8 +59,6 @@ struct SolverConfig {
   double tau = 1.0;
   double magic = 3.0 / 16.0;
   KernelVariant kernel = KernelVariant::SplitPrefetch; // fastest measured (docs/lbm.md)
-  // Average the two bounced populations of a fluid node in a sub-cell gap (Solver.cpp).
-  bool dampSandwichedNodes = false;
 };
 
 enum class OpenKind { Pressure, Velocity };
@@ -107,7 +108,8 @@ public:
   // Particles for the next step (lattice units). Moving ones need this every step.
   void setParticles(std::vector<LatticeSphere> spheres) { spheres_ = std::move(spheres); }
   const std::vector<LatticeSphere>& particles() const { return spheres_; }
-  // Re-map the particles now (covering/refilling); step() does it too when remapEachStep.
+  // Re-map the particles now (covering/refilling) as a new geometry: the covering is neither a
+  // force nor a mass debt (the ledger is cleared); step() re-maps as a motion when remapEachStep.
   virtual void mapParticles() = 0;
   void setRemapEachStep(bool on) { remapEachStep_ = on; }
 
@@ -127,9 +129,11 @@ public:
   // Sums over fluid cells: mass, momentum (physical).
   virtual double fluidMass() const = 0;
   virtual dem::Vec3 fluidMomentum() const = 0;
-  // Adds delta w_i to every population of every fluid node: the density changes by delta, the
-  // momentum and the non-equilibrium parts are untouched (the mass correction of LbmFluidModel).
-  virtual void addUniformDensity(double delta) = 0;
+  // The mass ledger of the particle boundary (docs/lbm.md, 'Mass'): mass covered by particles and
+  // not yet given back by refilling (lu), and the total |mass change| of the particle bounce-back
+  // that the per-particle shift removed (lu, summed over steps).
+  virtual double pendingMass() const = 0;
+  virtual double bounceBackMassShift() const = 0;
   // Throws DivergenceError if a fluid cell is not finite or |u| exceeds maxSpeed (lu).
   virtual void checkHealth(double maxSpeed) const = 0;
   // Largest |u| over fluid cells.

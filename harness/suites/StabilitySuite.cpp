@@ -7,6 +7,8 @@
 //   lbm_tau_0505_re100_{trt,bgk}  LBM (the coupled model) on a simple-cubic cell at tau = 0.505, Re = 100
 //   lbm_mach_rejected_{units,permeability}  a Mach number above the 0.1 limit must be rejected, by the
 //                                 unit conversion's check and on the `permeability` command's path
+//   lbm_two_spheres_closing       two spheres closing head-on to below a lattice spacing (the
+//                                 sub-grid lubrication alone acts; cases/stability/ file)
 //   pnm_sc_coplanar               PNM on an SC lattice (every Delaunay cell degenerate: cospherical
 //                                 points, slivers and coplanar tetrahedra)
 //   pnm_isolated_pore             PNM with a pore whose four throats are closed by overlapping spheres
@@ -316,6 +318,41 @@ Verdict pnmInertialHighVelocity(CaseResult& c, bool quick) {
                   (fc.converged ? "" : ", NOT converged")};
 }
 
+Verdict lbmTwoSpheresClosing(CaseResult& c) {
+  // cases/stability/lbm_two_spheres_closing.toml (what it proves is in its header): the gap along x
+  // is sampled 80 times over the run.
+  const SceneFile f = loadCaseFile("stability/lbm_two_spheres_closing.toml");
+  const dem::Scene& s = f.scene;
+  const double r = s.particles.at(0).radius, side = s.domain.box.size().x;
+  const double closing = dem::norm(s.particles.at(1).velocity - s.particles.at(0).velocity);
+  const std::unique_ptr<dem::Simulation> built = buildSimulation(s, {});
+  dem::Simulation& sim = *built;
+  attachFluidModel(f, sim);
+  double minGap = 1e30, maxSeparating = 0.0;
+  for (int k = 1; k <= 80; ++k) {
+    sim.runFor(s.run.duration / 80.0);
+    const auto x = sim.positions();
+    const auto v = sim.velocities();
+    double dx = x[1].x - x[0].x;
+    dx -= side * std::round(dx / side);
+    const double n = dx > 0.0 ? 1.0 : -1.0;
+    minGap = std::min(minGap, std::fabs(dx) - 2.0 * r);
+    maxSeparating = std::max(maxSeparating, n * (v[1].x - v[0].x));
+  }
+  for (const auto& [key, value] : sim.fluidModel()->diagnostics())
+    c.metrics["diag_" + key] = value;
+  const double mass = c.metrics["diag_mass_change_max_fraction"];
+  c.params = {{"closing_speed_m_s", closing}, {"cells_per_diameter", c.metrics["diag_cells_per_diameter"]}};
+  c.metrics["min_gap_over_radius"] = minGap / r;
+  c.metrics["max_separating_over_closing"] = maxSeparating / closing;
+  const bool finite = allFinite(sim.positions()) && allFinite(sim.velocities()) && allFinite(sim.forces());
+  const bool pass = finite && minGap > -0.01 * r && maxSeparating <= closing && mass < 0.01;
+  return {pass, "min gap " + fmtNumber(minGap / r) + " R, fastest separation " +
+                    fmtNumber(maxSeparating / closing) + " of the closing speed, fluid mass change " +
+                    fmtNumber(mass) + ", lubrication pairs max " +
+                    fmtNumber(c.metrics["diag_lubrication_pairs_max"]) + (finite ? ", finite" : ", NOT finite")};
+}
+
 // --- DEM ---------------------------------------------------------------------------------------------
 
 Verdict demLargeOverlap(CaseResult& c) {
@@ -511,6 +548,7 @@ public:
     out.cases.push_back(runCase("lbm_mach_rejected_units", "lbm", lbmMachRejectedUnits, details));
     out.cases.push_back(
         runCase("lbm_mach_rejected_permeability", "lbm", lbmMachRejectedPermeability, details));
+    out.cases.push_back(runCase("lbm_two_spheres_closing", "lbm", lbmTwoSpheresClosing, details));
     out.cases.push_back(runCase(
         "pnm_sc_coplanar", "pnm", [&](CaseResult& c) { return pnmSimpleCubic(c, quick); }, details));
     out.cases.push_back(runCase("pnm_isolated_pore", "pnm", pnmIsolatedPore, details));

@@ -1,11 +1,11 @@
 // The coupled DEM-LBM periodic 7.5 d_p cell of suite periodic-cell (harness/comparison) on its
 // hardest case for stability: Re = 0.1 at 8 cells per diameter with tau = 1. Before the force
 // averaging of lbm::LbmFluidModel a fluid node trapped in a near-contact gap grew a period-2
-// momentum mode and the run stopped within ~700 LBM steps (lbm/LbmFluidModel.hpp). Two remedies
-// are on in production: the two-step force average and the damping of sandwiched nodes
-// (lbm/Solver.cpp dampSandwichedPairs); each alone removes the divergence of this case. The control
-// run with both off must still stop (the test can fail); the protected run must stay bounded and
-// keep the mean fluid density at 1.
+// momentum mode and the run stopped within ~700 LBM steps (lbm/LbmFluidModel.hpp). The one remedy
+// left in production is the two-step force average (the sandwiched-node damping is gone, issue 12),
+// beside the sub-grid lubrication, and no global mass correction. The control run with the average
+// and the lubrication off must still stop (the test can fail); the protected run must stay bounded
+// and keep the fluid mass (the boundary's own mass balance, no correction).
 #include "dem/Simulation.hpp"
 #include "harness/comparison/CellMethods.hpp"
 #include "harness/comparison/CoupledRun.hpp"
@@ -43,7 +43,7 @@ CellRun runCell(bool protect, long lbmSteps) {
   settings.developFlowMaxSteps = 0; // start from rest: the impulsive start is the harder case
   lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
   config.healthEvery = 10;
-  config.dampSandwichedNodes = protect;
+  config.lubrication = protect;
   auto model = std::make_unique<lbm::LbmFluidModel>(config, nullptr);
   const lbm::LbmFluidModel* raw = model.get();
   const double dt = model->fluidTimeStep();
@@ -65,9 +65,12 @@ CellRun runCell(bool protect, long lbmSteps) {
   for (const dem::Vec3& f : sim.externalForce())
     fz += f.z;
   r.forceOverWeight = fz / (cell.buoyantWeight() * static_cast<double>(packing.size()));
-  std::printf("protected %d: %g steps, stopped %d (%s), max Mach %.4f, density change %.2e, F/W %.4f\n",
+  std::printf("protected %d: %g steps, stopped %d (%s), max Mach %.4f, mass change %.2e (max %.2e), "
+              "ledger %.2e, bounce-back shift %.2e, lubrication pairs max %g, F/W %.4f\n",
               averageForce, r.diagnostics["lbm_steps"], r.stopped, r.message.c_str(),
-              r.diagnostics["mach_max_sampled"], r.diagnostics["mean_fluid_density_change"],
+              r.diagnostics["mach_max_sampled"], r.diagnostics["mass_change_fraction"],
+              r.diagnostics["mass_change_max_fraction"], r.diagnostics["mass_ledger_fraction"],
+              r.diagnostics["bounce_back_mass_shift_fraction"], r.diagnostics["lubrication_pairs_max"],
               r.forceOverWeight);
   return r;
 }
@@ -79,14 +82,15 @@ TEST(PeriodicCellLbm, GapModeStopsTheRunWithoutItsTwoRemedies) {
   EXPECT_NE(r.message.find("cell ("), std::string::npos);
 }
 
-TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndGapDamping) {
+TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndLubrication) {
   const CellRun r = runCell(true, 1000);
   ASSERT_FALSE(r.stopped) << r.message;
   EXPECT_EQ(r.diagnostics.at("lbm_steps"), 1000.0);
   // Mean interstitial slip ~0.004 lu here, fastest pores ~10 x that: Mach 0.1 (0.058 lu) is
   // well above the physical flow and far below the 0.173 lu where the unaveraged run stops.
   EXPECT_LT(r.diagnostics.at("mach_max_sampled"), 0.1);
-  EXPECT_LT(std::fabs(r.diagnostics.at("mean_fluid_density_change")), 1e-3);
+  // No correction: the boundary itself keeps the fluid mass (1e-3, a tenth of the run's stop).
+  EXPECT_LT(r.diagnostics.at("mass_change_max_fraction"), 1e-3);
 }
 
 } // namespace

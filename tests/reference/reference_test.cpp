@@ -3,6 +3,7 @@
 // Hertz collision integrated numerically). Tolerances are the rounding of the quoted digits unless
 // stated otherwise.
 #include "reference/beetstra/beetstra.hpp"
+#include "reference/brenner/brenner.hpp"
 #include "reference/di_felice/di_felice.hpp"
 #include "reference/ergun/ergun.hpp"
 #include "reference/hertz/hertz.hpp"
@@ -320,4 +321,19 @@ TEST(UmbCorrelation, Table3ColumnsAgreeWithinTenPercent) {
   // printed does NOT reproduce the u_mb,pred column; see reference/umb_correlation/SOURCE.md.)
   for (const auto& row : reference::umb_correlation::kTable3)
     EXPECT_NEAR(row.umbPredicted / row.umbSimulated, 1.0, 0.10) << "Table 3 case " << row.caseNo;
+}
+
+// Brenner 1961 series against their own limits (reference/brenner/SOURCE.md).
+TEST(Brenner, SeriesTendToTheFarFieldAndTheNearContactAsymptotes) {
+  using namespace reference::brenner;
+  const double far = 100.0; // h/a; d/a = 101
+  EXPECT_NEAR(lambdaRigidWall(far), 1.0 + 9.0 / 8.0 / (1.0 + far), 2e-4);
+  EXPECT_NEAR(lambdaFreeSurface(far), 1.0 + 3.0 / 4.0 / (1.0 + far), 2e-4);
+  for (double x : {0.0625, 0.01, 0.001})
+    EXPECT_NEAR(lambdaRigidWall(x) / coxBrennerWall(x), 1.0, 1e-3) << "h/a = " << x;
+  EXPECT_NEAR(lambdaFreeSurface(0.001) / (0.25 / 0.001), 1.0, 0.02);
+  // The squeeze term of equal spheres (a* = a/2) at gap 2h, closing at 2U, is 6 pi mu a U a/(4h).
+  const double a = 1.0, h = 0.001;
+  EXPECT_NEAR(squeezeForcePerMuV(a, a, 2.0 * h) * 2.0 / (6.0 * M_PI * a) / (0.25 * a / h), 1.0, 1e-12);
+  EXPECT_THROW(lambdaRigidWall(0.0), std::invalid_argument);
 }
