@@ -350,7 +350,8 @@ Verdict lbmTwoSpheresClosing(CaseResult& c) {
   return {pass, "min gap " + fmtNumber(minGap / r) + " R, fastest separation " +
                     fmtNumber(maxSeparating / closing) + " of the closing speed, fluid mass change " +
                     fmtNumber(mass) + ", lubrication pairs max " +
-                    fmtNumber(c.metrics["diag_lubrication_pairs_max"]) + (finite ? ", finite" : ", NOT finite")};
+                    fmtNumber(c.metrics["diag_lubrication_pairs_max"]) +
+                    (finite ? ", finite" : ", NOT finite")};
 }
 
 // --- DEM ---------------------------------------------------------------------------------------------
