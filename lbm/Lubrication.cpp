@@ -90,7 +90,7 @@ LubricationStats addLubrication(std::span<const LubricationSphere> spheres, cons
         const double plane = side == 0 ? 0.5 : c.cells[a] - 1.5;
         const double h = side == 0 ? spheres[p].centre[a] - plane - spheres[p].radius
                                    : plane - spheres[p].centre[a] - spheres[p].radius;
-        if (!(h < cutoff))
+        if (!(h < cutoff) || !(h > 0.0))
           continue;
         dem::Vec3 n;
         n[a] = side == 0 ? -1.0 : 1.0;
@@ -118,8 +118,8 @@ LubricationStats addLubrication(std::span<const LubricationSphere> spheres, cons
         d[a] -= c.cells[a] * std::round(d[a] / c.cells[a]);
     const double r = dem::norm(d);
     const double h = r - spheres[p].radius - spheres[q].radius;
-    if (!(h < cutoff) || !(r > 0.0))
-      return;
+    if (!(h < cutoff) || !(h > 0.0))
+      return; // overlapping pairs are the DEM contact law's (Lubrication.hpp)
     const dem::Vec3 n = d * (1.0 / r);
     const PairLubrication f = pairLubrication(spheres[p], spheres[q], n, h, dt, c);
     force[p] += f.force1;

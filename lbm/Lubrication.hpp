@@ -23,7 +23,9 @@
 //   Cut-offs (lattice spacings): h_c,n = 2/3 and h_c,t = 1/2 by default (Nguyen and Ladd 2002
 //   [MEM]: the resolved normal force follows the asymptote down to about 2/3 of a spacing with
 //   bounce-back). The gap is floored at h_min = minGapFraction a* (surface roughness), so 1/h stays
-//   finite when the DEM lets surfaces overlap.
+//   finite as h -> 0. Overlapping pairs (h <= 0, in contact) get no lubrication: the DEM contact law
+//   acts there, and a held force C V with the contact's vibration velocity V pumped energy into the
+//   periodic cell (it diverged within 30 LBM steps with lubrication on overlapping pairs).
 //   No-slip walls of the lattice (the half-way planes of non-periodic axes) are spheres of
 //   infinite radius and mass at rest.
 //

@@ -99,8 +99,7 @@ public:
   void mapParticles() override {
     force_.assign(spheres_.size(), dem::Vec3{});
     torque_.assign(spheres_.size(), dem::Vec3{});
-    remap();
-    pendingMass_.assign(spheres_.size(), 0.0); // a new geometry, not a motion (Solver.hpp)
+    remap(false); // a new geometry, not a motion: no ledger (Solver.hpp)
   }
 
   void step() override {
@@ -109,7 +108,7 @@ public:
     wallForce_ = {};
     dem::Stopwatch stage(dem::Stopwatch::Clocks::Wall);
     if (remapEachStep_)
-      remap();
+      remap(true);
     mappingSeconds_ += stage.lapSeconds();
     bounceBack(geometry_.particleLinks(), true);
     bounceBack(geometry_.wallLinks(), false);
@@ -217,7 +216,7 @@ private:
     return s.velocity + dem::cross(s.angularVelocity, arm);
   }
 
-  void remap() {
+  void remap(bool motion) {
     geometry_.mapParticles(spheres_, config_.boundaryLaw);
     // Covered: the node's fluid momentum goes to the particle (Aidun, Lu and Ding 1998), and its
     // mass to the particle's ledger (pendingMass_), to be given back where the particle uncovers.
@@ -228,7 +227,8 @@ private:
       const dem::Vec3 j = s.velocity * s.density;
       force_[ch.particle] += j;
       torque_[ch.particle] += dem::cross(ch.arm, j);
-      pendingMass_[ch.particle] += s.density;
+      if (motion)
+        pendingMass_[ch.particle] += s.density;
     }
     // Uncovered: refill with f_eq(rho, wall velocity), rho the mean density of the old fluid
     // neighbours plus the particle's ledger share, and take that momentum from the particle
@@ -268,7 +268,7 @@ private:
     // large debt is paid over several steps instead of as a pressure spike.
     std::vector<double> share(np, 0.0);
     for (std::size_t p = 0; p < np; ++p) {
-      if (count[p] == 0.0)
+      if (count[p] == 0.0 || !motion)
         continue;
       share[p] = std::clamp((pendingMass_[p] - refilled[p]) / count[p], -refillShareLimit, refillShareLimit);
       pendingMass_[p] -= refilled[p] + share[p] * count[p];
@@ -289,6 +289,36 @@ private:
         torque_[ch.particle] -= dem::cross(ch.arm, j);
       }
     }
+    if (motion)
+      spreadLedger();
+    else
+      pendingMass_.assign(np, 0.0);
+  }
+
+  // A ledger beyond ledgerSpreadThreshold node masses (the refill share could not pay it back: the
+  // covered front nodes are denser than the refilled rear ones) is spread over the fluid nodes of
+  // the particle's links, w_i delta per population (mass only, no momentum), so it stays bounded.
+  void spreadLedger() {
+    const std::size_t np = spheres_.size();
+    bool any = false;
+    for (double m : pendingMass_)
+      any = any || std::fabs(m) > ledgerSpreadThreshold;
+    if (!any)
+      return;
+    const std::vector<Link>& links = geometry_.particleLinks();
+    std::vector<double> count(np, 0.0);
+    for (const Link& l : links)
+      count[l.owner] += 1.0;
+    std::vector<double> delta(np, 0.0);
+    for (std::size_t p = 0; p < np; ++p)
+      if (std::fabs(pendingMass_[p]) > ledgerSpreadThreshold && count[p] > 0.0) {
+        delta[p] = pendingMass_[p] / count[p];
+        pendingMass_[p] = 0.0;
+      }
+    for (const Link& l : links)
+      if (delta[l.owner] != 0.0)
+        for (int i = 0; i < Q; ++i)
+          src_.pop(i)[l.fluid] += Real_T(w[i] * delta[l.owner]);
   }
 
   // Mass kept by the particle boundary (docs/lbm.md, 'Mass'). The bounce-back of one particle
@@ -422,7 +452,8 @@ private:
       }
   }
 
-  static constexpr double refillShareLimit = 0.01; // density, per refilled node and step
+  static constexpr double refillShareLimit = 0.01;     // density, per refilled node and step
+  static constexpr double ledgerSpreadThreshold = 0.5; // node masses (lu)
   PdfField<Real_T> src_, dst_;
   Coll_T<Real_T> coll_;
   SweepBuffers<Real_T> buffers_;

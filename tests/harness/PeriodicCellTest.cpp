@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 
@@ -29,14 +30,15 @@ struct CellRun {
   double forceOverWeight = 0.0;
 };
 
-CellRun runCell(bool protect, long lbmSteps) {
+CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double reynolds = 0.1) {
   const bool averageForce = protect;
   const CellParameters cell;
-  const FlowPoint flow = flowPointFor(cell, 0.1);
+  const FlowPoint flow = flowPointFor(cell, reynolds);
   const dem::Packing packing = cellPacking(cell);
   dem::Scene scene = cellScene(cell, packing);
   LbmSettings settings;
   settings.averageForceOverTwoSteps = averageForce;
+  settings.resolution = resolution;
   // The hardest setting: a 10 % density budget puts tau at its cap of 1 (the suite's 1 % gives
   // 0.75), the largest lattice body force and time step of the quick cell.
   settings.densityVariation = 0.1;
@@ -91,6 +93,17 @@ TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndLubrication) {
   EXPECT_LT(r.diagnostics.at("mach_max_sampled"), 0.1);
   // No correction: the boundary itself keeps the fluid mass (1e-3, a tenth of the run's stop).
   EXPECT_LT(r.diagnostics.at("mass_change_max_fraction"), 1e-3);
+}
+
+// Issue 12's target: bounded without the sandwiched-node damping at >= 12 cells per diameter, at
+// each Re of the suite (minutes each; not in ctest):
+//   PC_RE=1 build/release/tests/harness/harness_validation_tests --gtest_also_run_disabled_tests
+//     --gtest_filter='PeriodicCellLbm.DISABLED_At12*'
+TEST(PeriodicCellLbm, DISABLED_At12CellsPerDiameterWithoutDamping) {
+  const char* re = std::getenv("PC_RE");
+  const CellRun r = runCell(true, 1000, 12.0, re ? std::atof(re) : 0.1);
+  ASSERT_FALSE(r.stopped) << r.message;
+  EXPECT_LT(r.diagnostics.at("mass_change_max_fraction"), 1e-2);
 }
 
 } // namespace

@@ -2,8 +2,8 @@
 // correction, (1) a fixed Bouzidi sphere in a driven periodic box conserves the fluid mass to
 // round-off (the per-particle bounce-back shift closes Bouzidi's leak, measured +7e-7 per step before),
 // and (2) a sphere translating and rotating through the box conserves fluid mass plus the refill
-// ledger to round-off, with the fluid mass alone bounded by the ledger, which stays below the mass
-// of a few nodes (the discrete volume of the sphere fluctuates as it moves over the lattice).
+// ledger to round-off, with the fluid mass alone bounded by the ledger, which stays below half a
+// node mass (Solver.cpp spreadLedger).
 #include "lbm/Solver.hpp"
 
 #include <gtest/gtest.h>
@@ -57,8 +57,9 @@ TEST(LbmMass, MovingSphereKeepsFluidMassPlusLedger) {
     }
     std::printf("%s moving sphere: largest fluid mass change %.2e, ledger %.2e (node masses %.2f)\n",
                 lbm::toString(law).c_str(), worst, s->pendingMass() / m0, s->pendingMass());
-    EXPECT_LT(std::fabs(s->pendingMass()), 30.0); // node masses: the sphere's volume jitter
-    EXPECT_LT(worst, 3e-3);
+    // The ledger is spread over the link nodes beyond half a node mass (Solver.cpp spreadLedger).
+    EXPECT_LE(std::fabs(s->pendingMass()), 0.5 + 1e-9);
+    EXPECT_LT(worst, 5e-4); // ~3 node masses of ~7000: what one step covers before its refill
   }
 }
 
