@@ -12,7 +12,10 @@ Collision collisionFromName(std::string_view n) {
     return Collision::Trt;
   if (n == "bgk")
     return Collision::Bgk;
-  throw std::invalid_argument("lbm: unknown collision '" + std::string(n) + "'; allowed: trt, bgk");
+  if (n == "regularised")
+    return Collision::Regularised;
+  throw std::invalid_argument("lbm: unknown collision '" + std::string(n) +
+                              "'; allowed: trt, bgk, regularised");
 }
 
 BoundaryLaw boundaryLawFromName(std::string_view n) {
@@ -32,7 +35,7 @@ Precision precisionFromName(std::string_view n) {
 }
 
 std::string toString(Collision c) {
-  return c == Collision::Trt ? "trt" : "bgk";
+  return c == Collision::Trt ? "trt" : (c == Collision::Bgk ? "bgk" : "regularised");
 }
 std::string toString(BoundaryLaw b) {
   return b == BoundaryLaw::Ladd ? "ladd" : "bouzidi";

@@ -17,8 +17,10 @@
 namespace lbm {
 
 // Collision operator. TRT (Ginzburg) is the default: with a fixed magic parameter the steady
-// solution, hence the permeability, does not depend on tau. BGK is kept for comparison.
-enum class Collision { Trt, Bgk };
+// solution, hence the permeability, does not depend on tau. BGK is kept for comparison. Regularised:
+// the recursive regularised operator of Malaspinas 2015 (lbm/RegularisedCollision.hpp), for
+// tau -> 1/2 (high Re).
+enum class Collision { Trt, Bgk, Regularised };
 // Particle boundary law. Ladd 1994 half-way moving bounce-back, or Bouzidi, Firdaouss and
 // Lallemand 2001 interpolated bounce-back (Ladd fallback where the second fluid node is missing).
 enum class BoundaryLaw { Ladd, Bouzidi };

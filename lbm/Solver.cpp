@@ -2,6 +2,7 @@
 #include "lbm/Solver.hpp"
 
 #include "dem/Stopwatch.hpp"
+#include "lbm/RegularisedCollision.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,11 @@ TauRange stableTauRange(Collision c) {
   // Mach, so 0.505 is the documented floor for both.
   if (c == Collision::Bgk)
     return {0.505, 2.0};
+  // Regularised: only the hydrodynamic moments survive the collision, so the floor is the one of
+  // the fixed Re = 100 cell it was added for (stability case lbm_tau_0505_re100_regularised);
+  // the upper bound as BGK (same single rate, same wall drift).
+  if (c == Collision::Regularised)
+    return {0.5005, 2.0};
   return {0.505, 5.0};
 }
 
@@ -477,6 +483,9 @@ std::unique_ptr<Solver> Solver::create(const SolverConfig& c) {
   if (c.collision == Collision::Trt)
     return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, TrtCollision>(c))
                : std::unique_ptr<Solver>(new SolverImpl<float, TrtCollision>(c));
+  if (c.collision == Collision::Regularised)
+    return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, RegularisedCollision>(c))
+               : std::unique_ptr<Solver>(new SolverImpl<float, RegularisedCollision>(c));
   return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, BgkCollision>(c))
              : std::unique_ptr<Solver>(new SolverImpl<float, BgkCollision>(c));
 }

@@ -4,7 +4,7 @@
 // documented type and its message names what the case provokes (e.g. "Mach", the particle index).
 //
 // Cases (issue 6 item 4):
-//   lbm_tau_0505_re100_{trt,bgk}  LBM (the coupled model) on a simple-cubic cell at tau = 0.505, Re = 100
+//   lbm_tau_0505_re100_{trt,bgk,regularised}  LBM (the coupled model) on an SC cell at tau = 0.505, Re = 100
 //   lbm_mach_rejected_{units,permeability}  a Mach number above the 0.1 limit must be rejected, by the
 //                                 unit conversion's check and on the `permeability` command's path
 //   lbm_two_spheres_closing       two spheres closing head-on to below a lattice spacing (the
@@ -546,6 +546,9 @@ public:
     out.cases.push_back(runCase(
         "lbm_tau_0505_re100_bgk", "lbm",
         [&](CaseResult& c) { return lbmLowTau(c, lbm::Collision::Bgk, quick); }, details));
+    out.cases.push_back(runCase(
+        "lbm_tau_0505_re100_regularised", "lbm",
+        [&](CaseResult& c) { return lbmLowTau(c, lbm::Collision::Regularised, quick); }, details));
     out.cases.push_back(runCase("lbm_mach_rejected_units", "lbm", lbmMachRejectedUnits, details));
     out.cases.push_back(
         runCase("lbm_mach_rejected_permeability", "lbm", lbmMachRejectedPermeability, details));

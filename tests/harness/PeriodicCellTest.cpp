@@ -30,7 +30,8 @@ struct CellRun {
   double forceOverWeight = 0.0;
 };
 
-CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double reynolds = 0.1) {
+CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double reynolds = 0.1,
+                bool suiteSettings = false) {
   const bool averageForce = protect;
   const CellParameters cell;
   const FlowPoint flow = flowPointFor(cell, reynolds);
@@ -43,6 +44,10 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   // 0.75), the largest lattice body force and time step of the quick cell.
   settings.densityVariation = 0.1;
   settings.developFlowMaxSteps = 0; // start from rest: the impulsive start is the harder case
+  if (suiteSettings) {              // what suite periodic-cell runs: 1 % budget, developed start
+    settings.densityVariation = LbmSettings{}.densityVariation;
+    settings.developFlowMaxSteps = 2000;
+  }
   lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
   config.healthEvery = 10;
   config.lubrication = protect;
@@ -96,12 +101,15 @@ TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndLubrication) {
 }
 
 // Issue 12's target: bounded without the sandwiched-node damping at >= 12 cells per diameter, at
-// each Re of the suite (minutes each; not in ctest):
+// each Re of the suite (minutes each; not in ctest). PC_SUITE=1: the suite's settings (1 % density
+// budget, developed start) instead of this file's hardest ones; PC_STEPS: coupled LBM steps.
 //   PC_RE=1 build/release/tests/harness/harness_validation_tests --gtest_also_run_disabled_tests
 //     --gtest_filter='PeriodicCellLbm.DISABLED_At12*'
 TEST(PeriodicCellLbm, DISABLED_At12CellsPerDiameterWithoutDamping) {
   const char* re = std::getenv("PC_RE");
-  const CellRun r = runCell(true, 1000, 12.0, re ? std::atof(re) : 0.1);
+  const char* steps = std::getenv("PC_STEPS");
+  const CellRun r = runCell(true, steps ? std::atol(steps) : 1000, 12.0, re ? std::atof(re) : 0.1,
+                            std::getenv("PC_SUITE") != nullptr);
   ASSERT_FALSE(r.stopped) << r.message;
   EXPECT_LT(r.diagnostics.at("mass_change_max_fraction"), 1e-2);
 }

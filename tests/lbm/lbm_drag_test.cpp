@@ -77,6 +77,18 @@ TEST(LbmZickHomsy, TrtPermeabilityIndependentOfTau) {
   EXPECT_NEAR(k2 / k1, 1.0, 0.005);
 }
 
+// The regularised operator (lbm/RegularisedCollision.hpp) on the SC array, Bouzidi, 16 cells per
+// diameter, tau = 0.8: 5 % (a single stress rate, so Bouzidi's wall is tau-dependent as with BGK;
+// the TRT figure at 24 cells is 0.7 %).
+TEST(LbmZickHomsy, RegularisedWithin5PercentAt16CellsPerDiameter) {
+  auto o = opts(16, lbm::BoundaryLaw::Bouzidi);
+  o.collision = lbm::Collision::Regularised;
+  o.tau = 0.8;
+  const ScResult r = runSc(0.216, o);
+  std::printf("ZH phi=0.216 res=16 regularised bouzidi tau=0.8: K rel err %+.4f\n", r.relErr);
+  EXPECT_LT(std::abs(r.relErr), 0.05);
+}
+
 TEST(LbmZickHomsy, BgkPermeabilityDependsOnTau) {
   // The contrast that makes the TRT test meaningful: BGK walls move with tau (physics.md 5.2).
   auto o = opts(12, lbm::BoundaryLaw::Ladd);

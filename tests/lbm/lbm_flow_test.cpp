@@ -117,6 +117,20 @@ TEST(LbmPoiseuille, PlatesBgkSecondOrder) {
   EXPECT_NEAR(order(e16, e32), 2.0, 0.15);
 }
 
+TEST(LbmPoiseuille, PlatesRegularisedSecondOrder) {
+  // One rate for the stress, as BGK: a second-order wall slip with half-way bounce-back (measured
+  // orders 2.000 / 2.000, errors 1.85e-2 / 4.6e-3 / 1.2e-3 at H = 8 / 16 / 32, half of BGK's at 16).
+  // Held to order 2 +- 0.15 like BGK and to 1 % at 16 cells across like the duct.
+  const double e8 = platesError(8, Collision::Regularised, 1.2),
+               e16 = platesError(16, Collision::Regularised, 1.2),
+               e32 = platesError(32, Collision::Regularised, 1.2);
+  std::printf("plates regularised tau=1.2: errors %.3e %.3e %.3e, orders %.3f %.3f\n", e8, e16, e32,
+              order(e8, e16), order(e16, e32));
+  EXPECT_NEAR(order(e8, e16), 2.0, 0.15);
+  EXPECT_NEAR(order(e16, e32), 2.0, 0.15);
+  EXPECT_LT(e16, 0.01);
+}
+
 TEST(LbmPoiseuille, SquareDuctSecondOrder) {
   const double e8 = ductError(8, 1.4), e16 = ductError(16, 1.4), e32 = ductError(32, 1.4);
   std::printf("duct TRT tau=1.4: errors %.3e %.3e %.3e, orders %.3f %.3f\n", e8, e16, e32, order(e8, e16),
@@ -158,7 +172,7 @@ double shearWaveViscosity(int L, Collision coll, double tau, Precision prec) {
 TEST(LbmShearWave, DecayGivesAnalyticViscosity) {
   // At 64 cells per wavelength the lattice dispersion error on the decay rate is O(k^2) ~ 1e-3;
   // 0.5 % tolerance covers it (float: same, the amplitude is 1e-3 against round-off 1e-7).
-  for (Collision coll : {Collision::Trt, Collision::Bgk})
+  for (Collision coll : {Collision::Trt, Collision::Bgk, Collision::Regularised})
     for (Precision prec : {Precision::Double, Precision::Float})
       for (double tau : {0.6, 1.0}) {
         const double nu = (tau - 0.5) / 3.0;
