@@ -168,7 +168,7 @@ TEST(Lubrication, SphereApproachingAWallIsPushedBackAndTheCellListFindsEveryPair
       d.x -= 80 * std::round(d.x / 80);
       d.z -= 80 * std::round(d.z / 80);
       const double h = dem::norm(d) - s[p].radius - s[q].radius;
-      if (!(h < 3.0))
+      if (!(h < 3.0) || !(h > 0.0)) // overlapping pairs: the DEM contact's
         continue;
       ++pairs;
       const lbm::PairLubrication pl = lbm::pairLubrication(s[p], s[q], d / dem::norm(d), h, 1.0, big);
@@ -177,7 +177,7 @@ TEST(Lubrication, SphereApproachingAWallIsPushedBackAndTheCellListFindsEveryPair
     }
     for (int side = 0; side < 2; ++side) {
       const double h = side == 0 ? s[p].centre.y - 0.5 - s[p].radius : 78.5 - s[p].centre.y - s[p].radius;
-      if (h < 3.0) {
+      if (h < 3.0 && h > 0.0) {
         ++pairs;
         fb[p] +=
             lbm::pairLubrication(s[p], LubricationSphere{}, {0.0, side == 0 ? -1.0 : 1.0, 0.0}, h, 1.0, big)
