@@ -329,8 +329,9 @@ TEST(Brenner, SeriesTendToTheFarFieldAndTheNearContactAsymptotes) {
   const double far = 100.0; // h/a; d/a = 101
   EXPECT_NEAR(lambdaRigidWall(far), 1.0 + 9.0 / 8.0 / (1.0 + far), 2e-4);
   EXPECT_NEAR(lambdaFreeSurface(far), 1.0 + 3.0 / 4.0 / (1.0 + far), 2e-4);
+  // Cox-Brenner drops O(h/a ln(a/h)): 0.11 % at h/a = 1/16 (17.544 against 17.526), less below.
   for (double x : {0.0625, 0.01, 0.001})
-    EXPECT_NEAR(lambdaRigidWall(x) / coxBrennerWall(x), 1.0, 1e-3) << "h/a = " << x;
+    EXPECT_NEAR(lambdaRigidWall(x) / coxBrennerWall(x), 1.0, 2e-3) << "h/a = " << x;
   EXPECT_NEAR(lambdaFreeSurface(0.001) / (0.25 / 0.001), 1.0, 0.02);
   // The squeeze term of equal spheres (a* = a/2) at gap 2h, closing at 2U, is 6 pi mu a U a/(4h).
   const double a = 1.0, h = 0.001;
