@@ -1,11 +1,11 @@
 // The coupled DEM-LBM periodic 7.5 d_p cell of suite periodic-cell (harness/comparison) on its
 // hardest case for stability: Re = 0.1 at 8 cells per diameter with tau = 1. Before the force
 // averaging of lbm::LbmFluidModel a fluid node trapped in a near-contact gap grew a period-2
-// momentum mode and the run stopped within ~700 LBM steps (lbm/LbmFluidModel.hpp). Two remedies
-// are on in production: the two-step force average and the damping of sandwiched nodes
-// (lbm/Solver.cpp dampSandwichedPairs); each alone removes the divergence of this case. The control
-// run with both off must still stop (the test can fail); the protected run must stay bounded and
-// keep the mean fluid density at 1.
+// momentum mode and the run stopped within ~700 LBM steps (lbm/LbmFluidModel.hpp). The one remedy
+// left in production is the two-step force average (the sandwiched-node damping is gone, issue 12),
+// beside the sub-grid lubrication, and no global mass correction. The control run with the average
+// and the lubrication off must still stop (the test can fail); the protected run must stay bounded
+// and keep the fluid mass (the boundary's own mass balance, no correction).
 #include "dem/Simulation.hpp"
 #include "harness/comparison/CellMethods.hpp"
 #include "harness/comparison/CoupledRun.hpp"
@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 
@@ -29,21 +30,27 @@ struct CellRun {
   double forceOverWeight = 0.0;
 };
 
-CellRun runCell(bool protect, long lbmSteps) {
+CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double reynolds = 0.1,
+                bool suiteSettings = false) {
   const bool averageForce = protect;
   const CellParameters cell;
-  const FlowPoint flow = flowPointFor(cell, 0.1);
+  const FlowPoint flow = flowPointFor(cell, reynolds);
   const dem::Packing packing = cellPacking(cell);
   dem::Scene scene = cellScene(cell, packing);
   LbmSettings settings;
   settings.averageForceOverTwoSteps = averageForce;
+  settings.resolution = resolution;
   // The hardest setting: a 10 % density budget puts tau at its cap of 1 (the suite's 1 % gives
   // 0.75), the largest lattice body force and time step of the quick cell.
   settings.densityVariation = 0.1;
   settings.developFlowMaxSteps = 0; // start from rest: the impulsive start is the harder case
+  if (suiteSettings) {              // what suite periodic-cell runs: 1 % budget, developed start
+    settings.densityVariation = LbmSettings{}.densityVariation;
+    settings.developFlowMaxSteps = 2000;
+  }
   lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
   config.healthEvery = 10;
-  config.dampSandwichedNodes = protect;
+  config.lubrication = protect;
   auto model = std::make_unique<lbm::LbmFluidModel>(config, nullptr);
   const lbm::LbmFluidModel* raw = model.get();
   const double dt = model->fluidTimeStep();
@@ -65,9 +72,12 @@ CellRun runCell(bool protect, long lbmSteps) {
   for (const dem::Vec3& f : sim.externalForce())
     fz += f.z;
   r.forceOverWeight = fz / (cell.buoyantWeight() * static_cast<double>(packing.size()));
-  std::printf("protected %d: %g steps, stopped %d (%s), max Mach %.4f, density change %.2e, F/W %.4f\n",
+  std::printf("protected %d: %g steps, stopped %d (%s), max Mach %.4f, mass change %.2e (max %.2e), "
+              "ledger %.2e, bounce-back shift %.2e, lubrication pairs max %g, F/W %.4f\n",
               averageForce, r.diagnostics["lbm_steps"], r.stopped, r.message.c_str(),
-              r.diagnostics["mach_max_sampled"], r.diagnostics["mean_fluid_density_change"],
+              r.diagnostics["mach_max_sampled"], r.diagnostics["mass_change_fraction"],
+              r.diagnostics["mass_change_max_fraction"], r.diagnostics["mass_ledger_fraction"],
+              r.diagnostics["bounce_back_mass_shift_fraction"], r.diagnostics["lubrication_pairs_max"],
               r.forceOverWeight);
   return r;
 }
@@ -79,14 +89,29 @@ TEST(PeriodicCellLbm, GapModeStopsTheRunWithoutItsTwoRemedies) {
   EXPECT_NE(r.message.find("cell ("), std::string::npos);
 }
 
-TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndGapDamping) {
+TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndLubrication) {
   const CellRun r = runCell(true, 1000);
   ASSERT_FALSE(r.stopped) << r.message;
   EXPECT_EQ(r.diagnostics.at("lbm_steps"), 1000.0);
   // Mean interstitial slip ~0.004 lu here, fastest pores ~10 x that: Mach 0.1 (0.058 lu) is
   // well above the physical flow and far below the 0.173 lu where the unaveraged run stops.
   EXPECT_LT(r.diagnostics.at("mach_max_sampled"), 0.1);
-  EXPECT_LT(std::fabs(r.diagnostics.at("mean_fluid_density_change")), 1e-3);
+  // No correction: the boundary itself keeps the fluid mass (1e-3, a tenth of the run's stop).
+  EXPECT_LT(r.diagnostics.at("mass_change_max_fraction"), 1e-3);
+}
+
+// Issue 12's target: bounded without the sandwiched-node damping at >= 12 cells per diameter, at
+// each Re of the suite (minutes each; not in ctest). PC_SUITE=1: the suite's settings (1 % density
+// budget, developed start) instead of this file's hardest ones; PC_STEPS: coupled LBM steps.
+//   PC_RE=1 build/release/tests/harness/harness_validation_tests --gtest_also_run_disabled_tests
+//     --gtest_filter='PeriodicCellLbm.DISABLED_At12*'
+TEST(PeriodicCellLbm, DISABLED_At12CellsPerDiameterWithoutDamping) {
+  const char* re = std::getenv("PC_RE");
+  const char* steps = std::getenv("PC_STEPS");
+  const CellRun r = runCell(true, steps ? std::atol(steps) : 1000, 12.0, re ? std::atof(re) : 0.1,
+                            std::getenv("PC_SUITE") != nullptr);
+  ASSERT_FALSE(r.stopped) << r.message;
+  EXPECT_LT(r.diagnostics.at("mass_change_max_fraction"), 1e-2);
 }
 
 } // namespace
