@@ -1,7 +1,7 @@
 // LBM benchmarks (design.md): BM_StreamCopy (memory bandwidth, counter GBps) and BM_Lbm/<n>/<threads>
 // (D3Q19 TRT double, fully periodic n^3, one full solver step per iteration with the production
-// kernel SplitPrefetch; counters MLUPS and roofline_fraction). Each runs on 1 and 2 OpenMP threads (second
-// argument).
+// kernel, the default of lbm::SolverConfig; counters MLUPS, roofline_fraction, lattice_MiB). Each runs on 1
+// and 2 OpenMP threads (second argument).
 //
 // Bytes per lattice update, stated honestly: 2 x 19 x 8 = 304 B in double (each population read
 // once and written once; no write-allocate, the kernel writes with non-temporal stores), 152 B in
@@ -12,13 +12,18 @@
 // threads, so the ratio holds on a shared machine.
 //
 // BM_LbmKernel/<variant>/<n>/<threads> compares the kernel variants of lbm/StreamCollide.hpp
-// (0 Direct, 1 Split, 2 Fused, 3 SplitPrefetch) for docs/lbm.md, 'Kernel variants'.
+// (0 Direct, 1 Split, 2 Fused, 3 SplitPrefetch: two lattices) and lbm/InPlaceStream.hpp (4 InPlace,
+// 5 InPlacePrefetch: one lattice, AA pattern) for docs/lbm.md, 'Kernel variants'. The in-place
+// kernels move the same 304 B per update in double (each population read and written back once,
+// no write-allocate: the lines were just read), so the same roofline applies.
 //
 // BM_LbmMovingParticles/<cells per diameter>/<threads>: the lattice of the periodic 7.5 d cell
 // (suite periodic-cell) with its 403 spheres (eps = 0.5, dem::randomPacking) all moving, one full
 // coupled step per iteration (re-map with covering/refilling, Bouzidi bounce-back and momentum
 // exchange with the sandwiched-node damping, sweep), as lbm::LbmFluidModel runs it. Counters:
-// MLUPS over all cells, the share of each component, particle_links.
+// MLUPS over all cells, the share of each component, particle_links, fluid_cells, rss_MiB (the
+// process's resident memory after the run: the lattice, the geometry and the links, plus the
+// fixture copy buffers of earlier benchmarks in the same run, 1 GiB, if BM_Lbm ran before).
 // It shows what moving particles cost on top of the bare lattice of BM_Lbm.
 //
 // The machine is shared: besides the wall-clock counters (the contract) every benchmark reports
@@ -36,7 +41,9 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <immintrin.h>
+#include <string>
 
 namespace {
 
@@ -84,6 +91,16 @@ Rate copyBandwidth(std::size_t n, int reps, bool nonTemporal) {
     benchmark::DoNotOptimize(dst[n / 2]);
   }
   return best;
+}
+
+// Resident memory of the process (VmRSS of /proc/self/status), MiB; 0 where unreadable.
+double residentMiB() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0)
+      return std::strtod(line.c_str() + 6, nullptr) / 1024.0;
+  return 0.0;
 }
 
 constexpr std::size_t copyElems = std::size_t(1) << 26;          // 2 x 512 MiB, far beyond the caches
@@ -136,10 +153,12 @@ void runLattice(benchmark::State& state, lbm::KernelVariant variant, int n, int 
   state.counters["MLUPS_cpu"] = mlupsCpu;
   state.counters["roofline_fraction_cpu"] = mlupsCpu * bytesPerUpdate / (copy.cpu * 1e3);
   state.counters["threads"] = double(threads);
+  state.counters["lattice_MiB"] =
+      double(lbm::isInPlace(variant) ? 1 : 2) * 19.0 * double(sizeof(double)) * double(n) * n * n / 1048576.0;
 }
 
 void BM_Lbm(benchmark::State& state) {
-  runLattice(state, lbm::KernelVariant::Split, static_cast<int>(state.range(0)),
+  runLattice(state, lbm::SolverConfig{}.kernel, static_cast<int>(state.range(0)),
              static_cast<int>(state.range(1)));
 }
 BENCHMARK(BM_Lbm)
@@ -202,12 +221,16 @@ void BM_LbmMovingParticles(benchmark::State& state) {
   for (std::size_t k = 0; k < after.size(); ++k)
     state.counters["share_" + after[k].first] = (after[k].second - before[k].second) / seconds;
   state.counters["particle_links"] = double(solver->geometry().particleLinks().size());
+  state.counters["fluid_cells"] = double(solver->geometry().fluidCellCount());
+  state.counters["rss_MiB"] = residentMiB();
   state.counters["threads"] = double(threads);
 }
 BENCHMARK(BM_LbmMovingParticles)
     ->Args({8, 1})
     ->Args({8, 2})
     ->Args({16, 1})
+    ->Args({16, 2})
+    ->Args({24, 2})
     ->MinTime(2.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
@@ -217,7 +240,7 @@ void BM_LbmKernel(benchmark::State& state) {
              static_cast<int>(state.range(2)));
 }
 BENCHMARK(BM_LbmKernel)
-    ->ArgsProduct({{0, 1, 2, 3}, {128}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {128}, {1, 2}})
     ->MinTime(2.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -2,6 +2,7 @@
 #include "lbm/Solver.hpp"
 
 #include "dem/Stopwatch.hpp"
+#include "lbm/Storage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -71,20 +72,21 @@ dem::Vec3 velocityVector(int i) {
   return {double(cx[i]), double(cy[i]), double(cz[i])};
 }
 
-template <class Real_T, template <class> class Coll_T> class SolverImpl final : public Solver {
+template <class Real_T, template <class> class Coll_T, template <class> class Storage_T>
+class SolverImpl final : public Solver {
 public:
   explicit SolverImpl(const SolverConfig& config)
-      : Solver(config), src_(shape_), dst_(shape_), coll_(Coll_T<Real_T>::fromTau(config.tau, config.magic)) {
-  }
+      : Solver(config), f_(shape_), coll_(Coll_T<Real_T>::fromTau(config.tau, config.magic)) {}
 
   void initialise(const std::function<CellState(int, int, int)>& field) override {
     for (int z = 0; z < shape_.nz; ++z)
       for (int y = 0; y < shape_.ny; ++y)
         for (int x = 0; x < shape_.nx; ++x) {
           const CellState s = field(x, y, z);
-          const std::size_t c = shape_.index(x, y, z);
+          Real_T* p[Q];
+          f_.cellSlots(shape_.index(x, y, z), p);
           for (int i = 0; i < Q; ++i)
-            src_.pop(i)[c] = dst_.pop(i)[c] = Real_T(equilibrium(i, s.density, s.velocity));
+            *p[i] = Real_T(equilibrium(i, s.density, s.velocity));
         }
   }
 
@@ -107,14 +109,13 @@ public:
     bounceSeconds_ += stage.lapSeconds();
     if (forced_) {
       const UniformForce<Real_T> g{Real_T(bodyForce_.x), Real_T(bodyForce_.y), Real_T(bodyForce_.z)};
-      sweep(config_.kernel, src_, dst_, coll_, g, buffers_);
+      f_.sweep(config_.kernel, coll_, g, buffers_);
     } else {
-      sweep(config_.kernel, src_, dst_, coll_, NoForce{}, buffers_);
+      f_.sweep(config_.kernel, coll_, NoForce{}, buffers_);
     }
     sweepSeconds_ += stage.lapSeconds();
     for (const OpenPlane& p : openPlanes_)
       applyOpenPlane(p);
-    std::swap(src_, dst_);
     ++steps_;
     openSeconds_ += stage.lapSeconds();
   }
@@ -128,9 +129,12 @@ public:
     const long long n = static_cast<long long>(shape_.cells);
 #pragma omp parallel for reduction(+ : m) schedule(static) if (shape_.cells >= parallelCells)
     for (long long c = 0; c < n; ++c)
-      if (own[c] == Geometry::Fluid)
+      if (own[c] == Geometry::Fluid) {
+        const Real_T* p[Q];
+        f_.cellSlots(c, p);
         for (int i = 0; i < Q; ++i)
-          m += double(src_.pop(i)[c]);
+          m += double(*p[i]);
+      }
     return m;
   }
 
@@ -155,9 +159,12 @@ public:
     const long long n = static_cast<long long>(shape_.cells);
 #pragma omp parallel for schedule(static) if (shape_.cells >= parallelCells)
     for (long long c = 0; c < n; ++c)
-      if (own[c] == Geometry::Fluid)
+      if (own[c] == Geometry::Fluid) {
+        Real_T* p[Q];
+        f_.cellSlots(c, p);
         for (int i = 0; i < Q; ++i)
-          src_.pop(i)[c] += Real_T(w[i] * delta);
+          *p[i] += Real_T(w[i] * delta);
+      }
   }
 
   double maxSpeed() const override {
@@ -199,8 +206,10 @@ public:
 private:
   CellState stateOf(std::size_t c) const {
     double rho = 0, jx = 0, jy = 0, jz = 0;
+    const Real_T* p[Q];
+    f_.cellSlots(c, p);
     for (int i = 0; i < Q; ++i) {
-      const double f = double(src_.pop(i)[c]);
+      const double f = double(*p[i]);
       rho += f;
       jx += cx[i] * f;
       jy += cy[i] * f;
@@ -259,8 +268,10 @@ private:
       dem::Vec3 u;
       if (ch.particle >= 0 && static_cast<std::size_t>(ch.particle) < spheres_.size())
         u = wallVelocity(ch.particle, ch.arm);
+      Real_T* p[Q];
+      f_.cellSlots(ch.cell, p);
       for (int i = 0; i < Q; ++i)
-        src_.pop(i)[ch.cell] = Real_T(equilibrium(i, rhoMean[k], u));
+        *p[i] = Real_T(equilibrium(i, rhoMean[k], u));
       if (ch.particle >= 0 && static_cast<std::size_t>(ch.particle) < spheres_.size()) {
         const dem::Vec3 j = u * rhoMean[k];
         force_[ch.particle] -= j;
@@ -288,8 +299,8 @@ private:
       const std::int32_t p2 = geometry_.owner(other);
       if (p2 < 0 || p2 >= np || l.owner < 0 || l.owner >= np)
         continue;
-      Real_T& b1 = src_.pop(o)[l.solid]; // streams into the node as f_ibar
-      Real_T& b2 = src_.pop(i)[other];   // streams into the node as f_i
+      Real_T& b1 = f_.at(l.solid, o); // streams into the node as f_ibar
+      Real_T& b2 = f_.at(other, i);   // streams into the node as f_i
       const double mean = 0.5 * (double(b1) + double(b2));
       const dem::Vec3 c = velocityVector(i);
       const dem::Vec3 f1 = c * (mean - double(b1)), f2 = -c * (mean - double(b2));
@@ -329,24 +340,26 @@ private:
       const Link& l = links[k];
       if (own[l.fluid] != Geometry::Fluid)
         continue; // a wall link whose fluid node a particle now covers
-      const int i = l.dir, o = opposite(i);
+      const int i = l.dir;
       const dem::Vec3 c = velocityVector(i);
       dem::Vec3 uw;
       if (particles)
         uw = wallVelocity(l.owner, l.arm);
-      const double fi = double(src_.pop(i)[l.fluid]);
+      const double fi = double(f_.fluidIn(l));
       const double moving = 6.0 * w[i] * dem::dot(c, uw); // 2 w_i rho0 c_i.u_w / cs2, rho0 = 1
+      // Explicit fma (2 q is exact): the storage policies must give the same bits, which free
+      // contraction of a * b + c does not promise across two instantiations of this loop.
       double b;
       const double q = l.q;
       if (q == 0.5 || (q < 0.5 && l.second == Link::noSecond)) {
         b = fi - moving;
       } else if (q < 0.5) {
-        b = 2.0 * q * fi + (1.0 - 2.0 * q) * double(src_.pop(i)[l.second]) - moving;
+        b = std::fma(2.0 * q, fi, std::fma(1.0 - 2.0 * q, double(f_.secondIn(l)), -moving));
       } else {
         const double inv = 1.0 / (2.0 * q);
-        b = inv * fi + (2.0 * q - 1.0) * inv * double(src_.pop(o)[l.fluid]) - inv * moving;
+        b = std::fma(inv, fi, std::fma((2.0 * q - 1.0) * inv, double(f_.fluidOpposite(l)), -(inv * moving)));
       }
-      src_.pop(o)[l.solid] = Real_T(b);
+      f_.solidOut(l) = Real_T(b);
       if (particles) {
         const dem::Vec3 f = (c - uw) * fi + (c + uw) * b;
         addForceAndTorque(accp + 6 * l.owner, f, dem::cross(l.arm, f));
@@ -385,8 +398,10 @@ private:
         if (geometry_.owner(cell) != Geometry::Open)
           continue;
         double rho = 0, jx = 0, jy = 0, jz = 0;
+        Real_T* pIn[Q];
+        f_.cellSlots(in, pIn);
         for (int i = 0; i < Q; ++i) {
-          const double f = double(dst_.pop(i)[in]);
+          const double f = double(*pIn[i]);
           rho += f;
           jx += cx[i] * f;
           jy += cy[i] * f;
@@ -400,15 +415,26 @@ private:
         }
         const double rhoB = p.kind == OpenKind::Pressure ? p.density : rho;
         const dem::Vec3 uB = p.kind == OpenKind::Pressure ? uIn : p.velocity;
+        Real_T* p[Q];
+        f_.cellSlots(cell, p);
         for (int i = 0; i < Q; ++i)
-          dst_.pop(i)[cell] = Real_T(equilibrium(i, rhoB, uB));
+          *p[i] = Real_T(equilibrium(i, rhoB, uB));
       }
   }
 
-  PdfField<Real_T> src_, dst_;
+  Storage_T<Real_T> f_; // the populations P(x, i), post-collision (Storage.hpp)
   Coll_T<Real_T> coll_;
   SweepBuffers<Real_T> buffers_;
 };
+
+template <template <class> class Storage_T> std::unique_ptr<Solver> createWith(const SolverConfig& c) {
+  const bool dbl = c.precision == Precision::Double;
+  if (c.collision == Collision::Trt)
+    return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, TrtCollision, Storage_T>(c))
+               : std::unique_ptr<Solver>(new SolverImpl<float, TrtCollision, Storage_T>(c));
+  return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, BgkCollision, Storage_T>(c))
+             : std::unique_ptr<Solver>(new SolverImpl<float, BgkCollision, Storage_T>(c));
+}
 
 } // namespace
 
@@ -422,12 +448,7 @@ std::unique_ptr<Solver> Solver::create(const SolverConfig& c) {
     throw std::invalid_argument("lbm: lattice must have at least 2 cells per axis");
   if (c.collision == Collision::Trt && !(c.magic > 0.0))
     throw std::invalid_argument("lbm: TRT magic parameter must be > 0 (3/16 or 1/4 are usual)");
-  const bool dbl = c.precision == Precision::Double;
-  if (c.collision == Collision::Trt)
-    return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, TrtCollision>(c))
-               : std::unique_ptr<Solver>(new SolverImpl<float, TrtCollision>(c));
-  return dbl ? std::unique_ptr<Solver>(new SolverImpl<double, BgkCollision>(c))
-             : std::unique_ptr<Solver>(new SolverImpl<float, BgkCollision>(c));
+  return isInPlace(c.kernel) ? createWith<InPlaceStorage>(c) : createWith<TwoLatticeStorage>(c);
 }
 
 } // namespace lbm

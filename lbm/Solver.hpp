@@ -3,7 +3,9 @@
 // Design. lbm/ is organised as
 //   D3Q19.hpp          velocity set, weights, opposites
 //   StreamCollide.hpp  two-lattice SoA pull sweep with TRT/BGK and Guo forcing as compile-time
-//                      policies, three kernel variants (Direct, Split, Fused)
+//                      policies, four kernel variants (Direct, Split, Fused, SplitPrefetch)
+//   InPlaceStream.hpp  the same sweep on one lattice, in place (AA pattern), the default
+//   Storage.hpp        the two storages (two lattices, one in place) as one policy of SolverImpl
 //   Mapping.hpp/.cpp   cell owners (fluid, wall, open plane, particle) and the bounce-back links
 //   Solver.hpp/.cpp    this file: one step = map particles (covering/refilling), bounce-back and
 //                      momentum exchange on the link list, the sweep, open boundaries
@@ -55,7 +57,8 @@ struct SolverConfig {
   BoundaryLaw boundaryLaw = BoundaryLaw::Bouzidi;
   double tau = 1.0;
   double magic = 3.0 / 16.0;
-  KernelVariant kernel = KernelVariant::SplitPrefetch; // fastest measured (docs/lbm.md)
+  // One lattice (AA pattern), the two-lattice results bit for bit at half the memory (docs/lbm.md).
+  KernelVariant kernel = KernelVariant::InPlacePrefetch;
   // Average the two bounced populations of a fluid node in a sub-cell gap (Solver.cpp).
   bool dampSandwichedNodes = false;
 };

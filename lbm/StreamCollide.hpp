@@ -7,8 +7,8 @@
 // the source lattice, collides and writes the destination. Every axis wraps (periodic) inside
 // the sweep; walls, particles and open boundaries are imposed around it (Solver.hpp).
 //
-// Kernel variants (all produce identical results; measured in bench/lbm_bench.cpp, figures in
-// docs/lbm.md, 'Kernel variants'):
+// Kernel variants (all produce identical results, as do the in-place ones of InPlaceStream.hpp;
+// measured in bench/lbm_bench.cpp, figures in docs/lbm.md, 'Kernel variants'):
 //   Direct: per cell pull 19 values, collide, write 19 values (38 concurrent memory streams).
 //   Split:  per chunk of rows, (1) copy each population's shifted source rows into a thread-local
 //           buffer one population at a time, (2) collide in the buffer (cache resident), (3) write
@@ -32,12 +32,18 @@
 #include <immintrin.h>
 #include <memory>
 #include <new>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
 namespace lbm {
 
-enum class KernelVariant { Direct, Split, Fused, SplitPrefetch };
+// Direct .. SplitPrefetch: two lattices (this file); InPlace, InPlacePrefetch: one lattice, the AA
+// pattern of InPlaceStream.hpp (Split with ordinary stores, without and with the prefetch).
+enum class KernelVariant { Direct, Split, Fused, SplitPrefetch, InPlace, InPlacePrefetch };
+constexpr bool isInPlace(KernelVariant v) {
+  return v == KernelVariant::InPlace || v == KernelVariant::InPlacePrefetch;
+}
 
 struct AlignedFree {
   void operator()(void* p) const { std::free(p); }
@@ -455,6 +461,9 @@ void sweep(KernelVariant v, const PdfField<Real_T>& src, PdfField<Real_T>& dst, 
   case KernelVariant::SplitPrefetch:
     sweepBuffered(src, dst, coll, force, buffers, false, true);
     break;
+  case KernelVariant::InPlace:
+  case KernelVariant::InPlacePrefetch:
+    throw std::logic_error("lbm: an in-place kernel needs the one-lattice field (InPlaceStream.hpp)");
   }
 }
 

@@ -1,4 +1,4 @@
-# LBM tests: unit (lattice, kernels, mapping) and validation (Poiseuille, shear wave, Zick-Homsy
+# LBM tests: unit (lattice, kernels, in-place streaming, mapping) and validation (Poiseuille, shear wave, Zick-Homsy
 # drag, moving sphere, hard cases). Small lattices: the whole set runs in about a minute (Release).
 add_executable(lbm_unit_tests lbm_unit_test.cpp)
 target_link_libraries(lbm_unit_tests PRIVATE porebench_lbm porebench_options GTest::gtest_main)
@@ -8,3 +8,7 @@ add_executable(lbm_validation_tests lbm_flow_test.cpp lbm_drag_test.cpp lbm_hard
 target_link_libraries(lbm_validation_tests PRIVATE porebench_lbm porebench_options GTest::gtest_main)
 target_include_directories(lbm_validation_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(lbm_validation_tests PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)
+
+add_executable(lbm_inplace_tests lbm_inplace_test.cpp)
+target_link_libraries(lbm_inplace_tests PRIVATE porebench_lbm porebench_options GTest::gtest_main)
+gtest_discover_tests(lbm_inplace_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)

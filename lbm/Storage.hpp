@@ -1,0 +1,81 @@
+// Storage: the two ways the solver keeps its populations, as one interface (a compile-time policy
+// of lbm::Solver, Solver.cpp). Both hold the same logical state, the post-collision population
+// P(x, i) of every cell, and give the same results bit for bit (test LbmInPlace.*):
+//   TwoLatticeStorage: two lattices, the pull sweep of StreamCollide.hpp (src -> dst, swap);
+//   InPlaceStorage:    one lattice, the AA pattern of InPlaceStream.hpp (half the memory).
+// The link accessors serve the bounce-back (Solver.hpp, step 2) for a link (x_f, i, x_s = x_f + c_i,
+// second = x_f - c_i): in the in-place layouts they resolve to the link's own cells, with no index
+// arithmetic, except P(x_f, ibar) in the Streamed layout.
+#pragma once
+
+#include "lbm/InPlaceStream.hpp"
+#include "lbm/Mapping.hpp"
+#include "lbm/StreamCollide.hpp"
+
+#include <utility>
+
+namespace lbm {
+
+template <class Real_T> class TwoLatticeStorage {
+public:
+  explicit TwoLatticeStorage(const GridShape& g) : src_(g), dst_(g) {}
+
+  Real_T& at(std::size_t c, int i) { return src_.pop(i)[c]; }
+  const Real_T& at(std::size_t c, int i) const { return src_.pop(i)[c]; }
+  void cellSlots(std::size_t c, Real_T** p) {
+    for (int i = 0; i < d3q19::Q; ++i)
+      p[i] = src_.pop(i) + c;
+  }
+  void cellSlots(std::size_t c, const Real_T** p) const {
+    for (int i = 0; i < d3q19::Q; ++i)
+      p[i] = src_.pop(i) + c;
+  }
+  Real_T& fluidIn(const Link& l) { return src_.pop(l.dir)[l.fluid]; }                   // P(x_f, i)
+  Real_T& solidOut(const Link& l) { return src_.pop(d3q19::opposite(l.dir))[l.solid]; } // P(x_s, ibar)
+  Real_T& secondIn(const Link& l) { return src_.pop(l.dir)[l.second]; }                 // P(x_f - c_i, i)
+  Real_T& fluidOpposite(const Link& l) { return src_.pop(d3q19::opposite(l.dir))[l.fluid]; } // P(x_f, ibar)
+
+  template <class Coll_T, class Force_T>
+  void sweep(KernelVariant v, const Coll_T& coll, const Force_T& force, SweepBuffers<Real_T>& buffers) {
+    lbm::sweep(v, src_, dst_, coll, force, buffers);
+    std::swap(src_, dst_);
+  }
+  static constexpr int lattices = 2;
+
+private:
+  PdfField<Real_T> src_, dst_;
+};
+
+template <class Real_T> class InPlaceStorage {
+public:
+  explicit InPlaceStorage(const GridShape& g) : f_(g) {}
+
+  Real_T& at(std::size_t c, int i) { return f_.at(c, i); }
+  const Real_T& at(std::size_t c, int i) const { return f_.at(c, i); }
+  void cellSlots(std::size_t c, Real_T** p) { f_.cellSlots(c, p); }
+  void cellSlots(std::size_t c, const Real_T** p) const { f_.cellSlots(c, p); }
+  // Swapped: P(x, i) = A(x, ibar). Streamed: P(x, i) = A(x + c_i, i).
+  Real_T& fluidIn(const Link& l) {
+    return f_.streamed() ? f_.pop(l.dir)[l.solid] : f_.pop(d3q19::opposite(l.dir))[l.fluid];
+  }
+  Real_T& solidOut(const Link& l) {
+    return f_.streamed() ? f_.pop(d3q19::opposite(l.dir))[l.fluid] : f_.pop(l.dir)[l.solid];
+  }
+  Real_T& secondIn(const Link& l) {
+    return f_.streamed() ? f_.pop(l.dir)[l.fluid] : f_.pop(d3q19::opposite(l.dir))[l.second];
+  }
+  Real_T& fluidOpposite(const Link& l) {
+    return f_.streamed() ? f_.at(l.fluid, d3q19::opposite(l.dir)) : f_.pop(l.dir)[l.fluid];
+  }
+
+  template <class Coll_T, class Force_T>
+  void sweep(KernelVariant v, const Coll_T& coll, const Force_T& force, SweepBuffers<Real_T>& buffers) {
+    sweepInPlace(f_, coll, force, buffers, v == KernelVariant::InPlacePrefetch);
+  }
+  static constexpr int lattices = 1;
+
+private:
+  InPlaceField<Real_T> f_;
+};
+
+} // namespace lbm
