@@ -21,9 +21,11 @@
 // (suite periodic-cell) with its 403 spheres (eps = 0.5, dem::randomPacking) all moving, one full
 // coupled step per iteration (re-map with covering/refilling, Bouzidi bounce-back and momentum
 // exchange with the sandwiched-node damping, sweep), as lbm::LbmFluidModel runs it. Counters:
-// MLUPS over all cells, the share of each component, particle_links, fluid_cells, rss_MiB (the
-// process's resident memory after the run: the lattice, the geometry and the links, plus the
-// fixture copy buffers of earlier benchmarks in the same run, 1 GiB, if BM_Lbm ran before).
+// MLUPS over all cells, MFLUPS over the fluid cells (the lattice stores and sweeps every cell, so
+// MFLUPS = MLUPS x porosity of the lattice), the share of each component, particle_links,
+// fluid_cells, rss_MiB (the process's resident memory after the run: the lattice, the geometry and
+// the links, plus the fixture copy buffers of earlier benchmarks in the same run, 1 GiB, if BM_Lbm
+// ran before).
 // It shows what moving particles cost on top of the bare lattice of BM_Lbm.
 //
 // The machine is shared: besides the wall-clock counters (the contract) every benchmark reports
@@ -221,7 +223,9 @@ void BM_LbmMovingParticles(benchmark::State& state) {
   for (std::size_t k = 0; k < after.size(); ++k)
     state.counters["share_" + after[k].first] = (after[k].second - before[k].second) / seconds;
   state.counters["particle_links"] = double(solver->geometry().particleLinks().size());
-  state.counters["fluid_cells"] = double(solver->geometry().fluidCellCount());
+  const double fluidCells = double(solver->geometry().fluidCellCount());
+  state.counters["fluid_cells"] = fluidCells;
+  state.counters["MFLUPS"] = fluidCells * double(state.iterations()) / seconds / 1e6;
   state.counters["rss_MiB"] = residentMiB();
   state.counters["threads"] = double(threads);
 }
