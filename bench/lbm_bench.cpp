@@ -26,7 +26,8 @@
 // fluid_cells, rss_MiB (the process's resident memory after the run: the lattice, the geometry and
 // the links, plus the fixture copy buffers of earlier benchmarks in the same run, 1 GiB, if BM_Lbm
 // ran before).
-// It shows what moving particles cost on top of the bare lattice of BM_Lbm.
+// It shows what moving particles cost on top of the bare lattice of BM_Lbm. POREBENCH_LBM_KERNEL=<n>
+// runs it with another kernel (the numbers of BM_LbmKernel), e.g. 3 for the two-lattice SplitPrefetch.
 //
 // The machine is shared: besides the wall-clock counters (the contract) every benchmark reports
 // *_cpu counters computed from the process CPU time divided by the thread count, the rate the
@@ -186,7 +187,9 @@ void BM_LbmMovingParticles(benchmark::State& state) {
   c.tau = 0.6;
   c.magic = 0.25;
   c.boundaryLaw = lbm::BoundaryLaw::Bouzidi;
-  c.dampSandwichedNodes = true; // as lbm::LbmFluidModel runs it
+  c.dampSandwichedNodes = true;                            // as lbm::LbmFluidModel runs it
+  if (const char* e = std::getenv("POREBENCH_LBM_KERNEL")) // comparisons only: a KernelVariant number
+    c.kernel = static_cast<lbm::KernelVariant>(std::atoi(e));
   auto solver = lbm::Solver::create(c);
   solver->geometry().buildWallLinks();
   solver->setRemapEachStep(true);
