@@ -27,7 +27,8 @@
 // the links, plus the fixture copy buffers of earlier benchmarks in the same run, 1 GiB, if BM_Lbm
 // ran before).
 // It shows what moving particles cost on top of the bare lattice of BM_Lbm. POREBENCH_LBM_KERNEL=<n>
-// runs it with another kernel (the numbers of BM_LbmKernel), e.g. 3 for the two-lattice SplitPrefetch.
+// runs it with another kernel (the numbers of BM_LbmKernel), e.g. 3 for the two-lattice SplitPrefetch;
+// POREBENCH_LBM_FULL_REMAP=1 with the full re-map of every sphere instead of the incremental one.
 //
 // The machine is shared: besides the wall-clock counters (the contract) every benchmark reports
 // *_cpu counters computed from the process CPU time divided by the thread count, the rate the
@@ -190,6 +191,8 @@ void BM_LbmMovingParticles(benchmark::State& state) {
   c.dampSandwichedNodes = true;                            // as lbm::LbmFluidModel runs it
   if (const char* e = std::getenv("POREBENCH_LBM_KERNEL")) // comparisons only: a KernelVariant number
     c.kernel = static_cast<lbm::KernelVariant>(std::atoi(e));
+  if (std::getenv("POREBENCH_LBM_FULL_REMAP")) // comparisons only: the full re-map every step
+    c.incrementalMapping = false;
   auto solver = lbm::Solver::create(c);
   solver->geometry().buildWallLinks();
   solver->setRemapEachStep(true);

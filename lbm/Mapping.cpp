@@ -95,6 +95,8 @@ double crossingFraction(const dem::Vec3& p, const dem::Vec3& c, double r) {
 
 void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw law) {
   const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
+  if (overlapMargin_ >= 0.0) // after updateParticles the list holds the shells only
+    restoreFullCellList();
   // Release the previous particle cells, remembering who held them (wasParticle_ marks them, so
   // covered and uncovered cells are found without sorting).
   std::vector<std::uint32_t> oldCells;
@@ -201,7 +203,11 @@ void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw 
     }
     uncovered_.push_back({c, p, arm});
   }
+  buildParticleLinks(spheres, law);
+}
 
+void Geometry::buildParticleLinks(std::span<const LatticeSphere> spheres, BoundaryLaw law) {
+  const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
   // Particle links, from the solid side: x_f = x_s - c_i. A cell deeper than sqrt(2) (the longest
   // lattice vector) inside its sphere has no neighbour outside it, so no link. Away from the box
   // faces (two cells, for the Bouzidi second node) neighbours are a fixed index offset. Links are

@@ -20,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace lbm {
@@ -65,6 +66,12 @@ public:
   // Fills `covered` (cells that were fluid and are now solid, with the covering particle) and
   // `uncovered` (cells that were solid and are now fluid, with the particle that left them).
   void mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw law);
+  // The same result as mapParticles, cell for cell and link for link (test LbmIncrementalMapping.*),
+  // revisiting only a shell under each sphere's surface when every sphere moved by less than one
+  // cell since the last call (MappingIncremental.cpp); otherwise it calls mapParticles.
+  void updateParticles(std::span<const LatticeSphere> spheres, BoundaryLaw law);
+  // Calls of updateParticles that mapped in full and that updated the shells only.
+  std::pair<std::size_t, std::size_t> mappingCounts() const { return {fullMaps_, shellMaps_}; }
 
   const std::vector<Link>& wallLinks() const { return wallLinks_; }
   const std::vector<Link>& particleLinks() const { return particleLinks_; }
@@ -83,6 +90,13 @@ public:
   bool neighbour(int x, int y, int z, int i, std::uint32_t& cell) const;
 
 private:
+  void buildParticleLinks(std::span<const LatticeSphere> spheres, BoundaryLaw law);
+  void keepShellOnly(std::span<const LatticeSphere> spheres);
+  void restoreFullCellList();
+  void sortParticleCellsByRow();
+  dem::Vec3 unwrappedArm(std::uint32_t cell, const LatticeSphere& s) const;
+  double shellDepth() const;
+
   GridShape shape_;
   std::array<bool, 3> periodic_;
   std::vector<std::int32_t> owner_;
@@ -99,6 +113,11 @@ private:
   std::vector<std::uint32_t> linkDirections_; // lattice-sized, see particleLinkDirections // scratch: per
                                               // particle cell, directions with a link
   std::vector<Link> wallLinks_, particleLinks_;
+  // Incremental mapping: the spheres of the last mapping and the overlap margin of its shells;
+  // particleCells_ then holds only the shell cells (the deeper ones keep their owner untouched).
+  std::vector<LatticeSphere> mapped_;
+  double overlapMargin_ = -1.0; // < 0: particleCells_ holds every particle cell
+  std::size_t fullMaps_ = 0, shellMaps_ = 0;
   std::vector<Change> covered_, uncovered_;
 };
 

@@ -228,7 +228,10 @@ private:
   }
 
   void remap() {
-    geometry_.mapParticles(spheres_, config_.boundaryLaw);
+    if (config_.incrementalMapping)
+      geometry_.updateParticles(spheres_, config_.boundaryLaw);
+    else
+      geometry_.mapParticles(spheres_, config_.boundaryLaw);
     // Covered: the node's fluid momentum goes to the particle (Aidun, Lu and Ding 1998).
     for (const Geometry::Change& ch : geometry_.covered()) {
       const CellState s = stateOf(ch.cell);

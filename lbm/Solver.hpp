@@ -59,6 +59,9 @@ struct SolverConfig {
   double magic = 3.0 / 16.0;
   // One lattice (AA pattern), the two-lattice results bit for bit at half the memory (docs/lbm.md).
   KernelVariant kernel = KernelVariant::InPlacePrefetch;
+  // Re-map moving spheres by their surface shells (Geometry::updateParticles, the same cells and
+  // links as the full re-map); false: the full re-map every step (for comparisons).
+  bool incrementalMapping = true;
   // Average the two bounced populations of a fluid node in a sub-cell gap (Solver.cpp).
   bool dampSandwichedNodes = false;
 };

@@ -12,3 +12,7 @@ gtest_discover_tests(lbm_validation_tests PROPERTIES LABELS "validation" DISCOVE
 add_executable(lbm_inplace_tests lbm_inplace_test.cpp)
 target_link_libraries(lbm_inplace_tests PRIVATE porebench_lbm porebench_options GTest::gtest_main)
 gtest_discover_tests(lbm_inplace_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+add_executable(lbm_mapping_incremental_tests lbm_mapping_incremental_test.cpp)
+target_link_libraries(lbm_mapping_incremental_tests PRIVATE porebench_lbm porebench_options GTest::gtest_main)
+gtest_discover_tests(lbm_mapping_incremental_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
