@@ -34,7 +34,8 @@ void expectSameGeometry(const Geometry& a, const Geometry& b, int step) {
   const auto same = [&](const std::vector<Geometry::Change>& ca, const std::vector<Geometry::Change>& cb) {
     ASSERT_EQ(ca.size(), cb.size()) << "covered/uncovered, step " << step;
     for (std::size_t k = 0; k < ca.size(); ++k) {
-      ASSERT_EQ(ca[k].cell, cb[k].cell) << "step " << step << " entry " << k << " of " << ca.size() << (&ca == &a.covered() ? " covered" : " uncovered");
+      ASSERT_EQ(ca[k].cell, cb[k].cell) << "step " << step << " entry " << k << " of " << ca.size()
+                                        << (&ca == &a.covered() ? " covered" : " uncovered");
       ASSERT_EQ(ca[k].particle, cb[k].particle) << "step " << step;
       for (int d = 0; d < 3; ++d)
         ASSERT_EQ(ca[k].arm[d], cb[k].arm[d]) << "step " << step;
