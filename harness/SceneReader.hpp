@@ -44,9 +44,10 @@ struct SettlingStage {
 
 // What `porebench run` writes besides summary.json.
 struct OutputSettings {
-  bool hdf5 = true;  // result.h5 + result.xdmf, particles at every output sample
-  bool csv = true;   // particles.csv, final state
-  bool views = true; // contacts/network/lattice .xdmf + .h5 at every output sample (OutputViews.hpp)
+  bool hdf5 = true;   // result.h5 + result.xdmf, particles at every output sample
+  bool csv = true;    // particles.csv, final state
+  bool views = false; // opt-in (a view costs a write per sample); contacts/network/lattice .xdmf + .h5 at
+                      // every output sample (OutputViews.hpp)
 };
 
 // The checks of the reader itself.

@@ -55,7 +55,7 @@ std::string latticeScene(const std::string& duration, int cells = 15,
          std::to_string(cells) + ", " + std::to_string(cells) + ", " + std::to_string(cells) +
          "]\ncell_size = 0.0025\norigin = [0.000375, 0.000375, 0.000375]\nvelocity = [0.01, 0.0, "
          "0.0]\n[run]\nduration = " +
-         duration + "\nrayleigh_fraction = 0.2\n[output]\ninterval = " + interval + "\n";
+         duration + "\nrayleigh_fraction = 0.2\n[output]\nviews = true\ninterval = " + interval + "\n";
 }
 
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log, const std::string& shellPrefix = "") {
@@ -114,6 +114,14 @@ std::string incomplete(const fs::path& file, std::size_t particles) {
       const std::string text = slurp(file);
       return text.size() > 8 && text.substr(text.size() - 8) == "</Xdmf>\n" ? "" : "no closing </Xdmf>";
     }
+    if (name == "contacts.xdmf") {
+      const std::string text = slurp(file);
+      return text.size() > 8 && text.substr(text.size() - 8) == "</Xdmf>\n" ? "" : "no closing </Xdmf>";
+    }
+    if (name == "contacts.h5") { // the force-chain view (OutputViews.hpp): one group per sample
+      H5::H5File h5(file.string(), H5F_ACC_RDONLY);
+      return h5.getNumObjs() > 0 ? "" : "no sample";
+    }
     if (name == "result.h5") {
       H5::H5File h5(file.string(), H5F_ACC_RDONLY);
       H5::DataSet times = h5.openDataSet("/particles/time");
@@ -158,7 +166,8 @@ TEST(Faults, SigkillAtTwentyRandomMomentsLeavesNoTruncatedOutput) {
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(dir / "control.log");
-  for (const char* f : {"summary.json", "particles.csv", "result.xdmf", "result.h5"})
+  for (const char* f :
+       {"summary.json", "particles.csv", "result.xdmf", "result.h5", "contacts.xdmf", "contacts.h5"})
     EXPECT_EQ(incomplete(dir / "control" / f, particles), "") << f;
   writing = std::clamp(writing, 0.0, wall);
 
@@ -249,7 +258,8 @@ TEST(Faults, SigintStopsTheRunCleanlyWithAPartialSummary) {
   EXPECT_NE(header.partial.find("interrupted by signal 2"), std::string::npos) << header.partial;
   ASSERT_EQ(cases.size(), 1u);
   EXPECT_LT(cases[0].params.at("steps_done"), cases[0].params.at("steps"));
-  for (const char* f : {"summary.json", "particles.csv", "result.xdmf", "result.h5"})
+  for (const char* f :
+       {"summary.json", "particles.csv", "result.xdmf", "result.h5", "contacts.xdmf", "contacts.h5"})
     EXPECT_EQ(incomplete(out / f, 64), "") << f;
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_FALSE(temporary(e.path())) << e.path();

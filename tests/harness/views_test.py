@@ -106,7 +106,9 @@ def write_packing(path, spacing, cells, radius, seed):
 
 
 def network_case(exe, work):
-    spacing, cells, radius, dp = 1.0e-3, 4, 4.5e-4, 1.0
+    # r = 0.4 spacing: with the +-0.08 spacing jitter no two spheres overlap and none crosses z = 0 or
+    # the top (the packing checks of issue 14 refuse both).
+    spacing, cells, radius, dp = 1.0e-3, 4, 4.0e-4, 1.0
     packing = os.path.join(work, "sc.csv")
     write_packing(packing, spacing, cells, radius, 3)
     side = spacing * cells
