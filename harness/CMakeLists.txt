@@ -30,6 +30,8 @@ add_library(porebench_harness STATIC
   KeyValueTable.cpp
   RunCommand.cpp
   PermeabilityCommand.cpp
+  Drag.cpp
+  DragCommand.cpp
   UmbCommand.cpp
   SuiteCommand.cpp
   SuiteRegistry.cpp

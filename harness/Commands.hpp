@@ -44,6 +44,14 @@ struct PermeabilityCommandOptions {
 };
 int permeabilityCommand(const PermeabilityCommandOptions& options);
 
+// `porebench drag`: the permeability inputs (periodic on x, y, z unless --periodic says otherwise)
+// and the target particle Reynolds number Re = rho U_s d / mu (harness/DragCommand.cpp).
+struct DragCommandOptions {
+  PermeabilityCommandOptions input;
+  double reynolds = 1.0;
+};
+int dragCommand(const DragCommandOptions& options);
+
 struct SuiteCommandOptions {
   std::string name;
   bool quick = false;

@@ -14,6 +14,7 @@ const std::map<std::string, SuiteFactory>& suiteRegistry() {
       {"dem", makeDemSuite},
       {"permeability", makePermeabilitySuite},
       {"cost", makeCostSuite},
+      {"drag", makeDragSuite},
       {"bed", makeBedSuite},
       {"stability", makeStabilitySuite},
       {"periodic-cell", makePeriodicCellSuite},

@@ -138,6 +138,42 @@ int main(int argc, char** argv) {
                       "images included (default 0.01, as [domain] overlap_tolerance; at most 0.5)");
   permCmd->add_option("--threads", perm.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
 
+  harness::DragCommandOptions drag;
+  drag.input.periodic = "x,y,z";
+  auto* dragCmd = app.add_subcommand(
+      "drag",
+      "mean fluid force per particle on a fixed sphere packing at Re = rho U_s d / mu, flux-controlled, "
+      "as F_d / (3 pi mu d U_s) (Beetstra et al. 2007); prints and writes JSON");
+  dragCmd->add_option("--packing", drag.input.packing, "sphere packing CSV, header x,y,z,r (m)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  dragCmd->add_option("--box", drag.input.box, "box corners x0,y0,z0,x1,y1,z1 (m)")->required();
+  dragCmd->add_option("--reynolds", drag.reynolds, "target particle Reynolds number rho U_s d / mu (0, 1000]")
+      ->required();
+  dragCmd->add_option("--axis", drag.input.axis, "flow axis")->check(CLI::IsMember({"x", "y", "z"}));
+  dragCmd->add_option("--periodic", drag.input.periodic,
+                      "periodic axes (default x,y,z; the flow axis must be one)");
+  dragCmd->add_option("--fluid", drag.input.fluid, "method")->check(CLI::IsMember({"pnm", "lbm"}));
+  auto dragSetting = [&drag](const std::string& key) {
+    return [&drag, key](const std::string& value) { drag.input.settings.push_back(key + "=" + value); };
+  };
+  dragCmd->add_option_function<std::string>("--resolution", dragSetting("resolution"),
+                                            "LBM: " + keyHelp("lbm", "resolution"));
+  dragCmd->add_option_function<std::string>("--collision", dragSetting("collision"),
+                                            "LBM: " + keyHelp("lbm", "collision"));
+  dragCmd->add_option_function<std::vector<std::string>>(
+      "--set",
+      [&drag](const std::vector<std::string>& values) {
+        drag.input.settings.insert(drag.input.settings.end(), values.begin(), values.end());
+      },
+      "KEY=VALUE: a permeability key of the model (repeatable; `porebench schema` lists them); pnm: "
+      "inertial defaults to true here; lbm: tau defaults to a lattice speed of 0.03 lu at the target Re");
+  dragCmd->add_option("--viscosity", drag.input.viscosity, "fluid dynamic viscosity (Pa s)")
+      ->check(CLI::PositiveNumber);
+  dragCmd->add_option("--density", drag.input.density, "fluid density (kg/m^3)")->check(CLI::PositiveNumber);
+  dragCmd->add_option("--json", drag.input.json, "also write the result to this JSON file");
+  dragCmd->add_option("--threads", drag.input.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
+
   harness::SuiteCommandOptions suite;
   std::string suiteNames;
   for (const auto& [name, factory] : harness::suiteRegistry())

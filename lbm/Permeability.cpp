@@ -32,8 +32,13 @@ void validate(const dem::PermeabilityProblem& p, const LbmOptions& o) {
     throw std::invalid_argument("lbm permeability: the packing has no spheres");
   if (!(o.tolerance > 0.0) || o.checkInterval < 1 || o.maxSteps < 1)
     throw std::invalid_argument("lbm permeability: tolerance must be > 0, checkInterval and maxSteps >= 1");
-  if (!(o.reynolds > 0.0) || o.reynolds > 1.0)
+  if (!o.fluxControl && (!(o.reynolds > 0.0) || o.reynolds > 1.0))
     throw std::invalid_argument("lbm permeability: reynolds must be in (0, 1] (Stokes regime)");
+  if (o.fluxControl && (!(o.reynolds > 0.0) || o.reynolds > 1000.0))
+    throw std::invalid_argument("lbm drag: reynolds must be in (0, 1000] under flux control");
+  if (o.fluxControl && (!(o.fluxTolerance > 0.0) || !p.packing.periodic[p.axis]))
+    throw std::invalid_argument(
+        "lbm flux control: needs a periodic flow axis (--periodic) and fluxTolerance > 0");
   for (double r : p.packing.radius)
     if (!(r > 0.0))
       throw std::invalid_argument("lbm permeability: every sphere radius must be > 0");
@@ -183,6 +188,9 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
           }
     return sum / static_cast<double>(boxCells) * (mass / static_cast<double>(count));
   };
+  // Flux control (LbmOptions::fluxControl): quasi-steady threshold on the change of U_s per interval.
+  constexpr double kQuasiSteady = 1e-4;
+  int driveUpdates = 0;
   double uPrev = 0.0, us = 0.0;
   double lastChange = std::numeric_limits<double>::infinity(); // |dU_s| / |U_s| over the last interval
   bool converged = false;
@@ -195,9 +203,18 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     us = superficial();
     if (steps > options.checkInterval) {
       lastChange = std::abs(us - uPrev) / std::abs(us);
-      if (std::abs(us - uPrev) <= options.tolerance * std::abs(us)) {
+      const double miss = options.fluxControl ? std::abs(us - uTarget) / uTarget : 0.0;
+      const bool onTarget = miss <= options.fluxTolerance;
+      if (std::abs(us - uPrev) <= options.tolerance * std::abs(us) && onTarget) {
         converged = true;
         break;
+      }
+      if (options.fluxControl && !onTarget && lastChange <= std::max(kQuasiSteady, options.tolerance) &&
+          us > 0.0) {
+        dem::Vec3 g = solver->bodyForce();
+        g[axis] *= uTarget / us;
+        solver->setBodyForce(g);
+        ++driveUpdates;
       }
     }
     uPrev = us;
@@ -206,6 +223,9 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     std::ostringstream m;
     m << "lbm permeability: not converged after " << steps << " steps (relative change of U_s " << lastChange
       << " over the last " << options.checkInterval << " steps > tolerance " << options.tolerance
+      << (options.fluxControl
+              ? "; flux control: U_s " + std::to_string(us) + " lu, target " + std::to_string(uTarget) + " lu"
+              : std::string())
       << "); raise maxSteps, raise tau (faster diffusion per step) or lower the resolution";
     throw std::runtime_error(m.str());
   }
@@ -266,6 +286,8 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
       {"steps", double(steps)},       {"mach_max", Units::mach(solver->maxSpeed())},
       {"reynolds", us * dLu / nu},    {"superficial_velocity_lu", us},
       {"pressure_gradient_lu", grad}, {"particle_links", double(geo.particleLinks().size())}};
+  if (options.fluxControl)
+    r.diagnostics.emplace_back("drive_updates", double(driveUpdates));
   if (options.fields)
     *options.fields = sampleFields(*solver, lattice, units, pk.box.lo, options.fieldStride);
   r.wall_s = stopwatch.wallSeconds();

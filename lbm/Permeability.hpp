@@ -40,6 +40,14 @@ struct LbmOptions {
   int maxSteps = 200000;     // error if not converged by then
   double reynolds = 0.01;    // target Re = U_s d / nu used to size the driving (Stokes regime)
   int threads = 0;           // OpenMP threads, 0 = the OpenMP default
+  // Flux control (`porebench drag`; not a scene key): the body force is iterated until the
+  // superficial velocity is Re nu / d (`reynolds` then may exceed 1, up to 1000). Each time the flow
+  // is quasi-steady (relative change of U_s over one check interval below 1e-4) and U_s misses the
+  // target by more than fluxTolerance, g <- g U_target / U_s (exact in Stokes flow, a fixed-point
+  // iteration with inertia); converged when both the steady test and the flux test hold.
+  // Periodic flow axis only.
+  bool fluxControl = false;
+  double fluxTolerance = 1e-3; // |U_s - U_target| <= fluxTolerance U_target
   // Views: if not null, filled with the steady fields on every fieldStride-th node
   // (lbm/FieldSample.hpp; `porebench permeability --fluid lbm --out DIR`). Not a scene key.
   FieldSample* fields = nullptr;

@@ -96,6 +96,61 @@ dem::PermeabilityResult pnmPermeabilityViews(const dem::PermeabilityProblem& pro
   return r;
 }
 
+bool keySet(const std::vector<std::string>& keys, const std::string& key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+// Drag needs the inertial throat term (the paper's Eq. 5) unless the user set `inertial`.
+void pnmPrepareDrag(std::any& options, const dem::PermeabilityProblem&, double,
+                    const std::vector<std::string>& keys) {
+  if (!keySet(keys, "inertial"))
+    std::any_cast<dempnm::PnmOptions&>(options).inertial = true;
+}
+
+// The paper's Fig. 4 flux control (dempnm::solveForSuperficialVelocity), started from the Stokes
+// pressure drop of a Kozeny-Carman estimate so the relaxation starts near the answer.
+dem::PermeabilityResult pnmDrag(const dem::PermeabilityProblem& problem, const std::any& options,
+                                double superficialVelocity, int) {
+  const auto& o = std::any_cast<const dempnm::PnmOptions&>(options);
+  dempnm::FluxControlOptions control;
+  control.tolerance = 1e-6;
+  const dempnm::FluxControlResult r =
+      dempnm::solveForSuperficialVelocity(problem, superficialVelocity, o, control);
+  if (!r.converged)
+    throw std::runtime_error("pnm drag: flux control did not converge in " + std::to_string(r.iterations) +
+                             " iterations (U_s reached " + std::to_string(r.superficialVelocity) +
+                             " m/s, target " + std::to_string(superficialVelocity) + " m/s)");
+  dem::PermeabilityResult result = r.result;
+  result.diagnostics.emplace_back("flux_iterations", double(r.iterations));
+  return result;
+}
+
+// Lattice speed for drag unless the user set tau: the mean interstitial speed U_s / eps at 0.03 lu
+// (Mach 0.052, half the 0.1 limit of physics.md 5.6, since the peak in the pores is a few times the
+// mean), i.e. nu = 0.03 eps d / Re, tau = 1/2 + 3 nu, at most 1 (then the speed is lower).
+void lbmPrepareDrag(std::any& options, const dem::PermeabilityProblem& problem, double reynolds,
+                    const std::vector<std::string>& keys) {
+  auto& o = std::any_cast<lbm::LbmOptions&>(options);
+  o.fluxControl = true;
+  o.reynolds = reynolds;
+  if (keySet(keys, "tau"))
+    return;
+  double solid = 0.0;
+  for (double r : problem.packing.radius)
+    solid += 4.0 / 3.0 * M_PI * r * r * r;
+  const double eps = std::clamp(1.0 - solid / problem.packing.box.volume(), 0.05, 1.0);
+  const double nu = 0.03 * eps * o.resolution / reynolds;
+  o.tau = std::min(1.0, 0.5 + 3.0 * nu);
+}
+
+dem::PermeabilityResult lbmDrag(const dem::PermeabilityProblem& problem, const std::any& options, double,
+                                int threads) {
+  auto o = std::any_cast<const lbm::LbmOptions&>(options);
+  if (threads != 0)
+    o.threads = threads;
+  return lbm::computePermeability(problem, o);
+}
+
 // [lbm]: D3Q19 lattice Boltzmann with moving bounce-back particles.
 std::vector<ParamSection> lbmSchema() {
   return {{"[lbm]", "the coupled lattice Boltzmann model of `porebench run` (lbm/LbmFluidModel.hpp)",
@@ -174,9 +229,10 @@ const std::vector<FluidModelRow>& fluidModels() {
   static const std::vector<FluidModelRow> rows = {
       {"pnm", "pore network, explicit sequential coupling (paper Fig. 2), flow along z", pnmSchema,
        pnmDefaults, readPnm, buildPnm, pnmPermeabilityDefaults, readPnmPermeability, pnmPermeability,
-       pnmPermeabilityViews},
+       pnmPermeabilityViews, pnmPrepareDrag, pnmDrag},
       {"lbm", "D3Q19 lattice Boltzmann with moving bounce-back particles", lbmSchema, lbmDefaults, readLbm,
-       buildLbm, lbmPermeabilityDefaults, readLbmPermeability, lbmPermeability, lbmPermeabilityViews},
+       buildLbm, lbmPermeabilityDefaults, readLbmPermeability, lbmPermeability, lbmPermeabilityViews,
+       lbmPrepareDrag, lbmDrag},
   };
   return rows;
 }

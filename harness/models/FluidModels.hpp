@@ -63,6 +63,14 @@ struct FluidModelRow {
   dem::PermeabilityResult (*permeabilityViews)(const dem::PermeabilityProblem& problem,
                                                const std::any& options, int threads,
                                                const std::filesystem::path& dir) = nullptr;
+  // The flux-controlled fixed bed of `porebench drag` (harness/Drag.hpp): the drive iterated until
+  // the superficial velocity is `superficialVelocity` (m/s). prepareDrag first sets what the drag run
+  // needs and the user left alone (`keysSet`: the --set keys given): pnm the inertial throat term on,
+  // lbm tau for a lattice speed below Mach 0.1 at the target Re. nullptr: the model has no drag run.
+  void (*prepareDrag)(std::any& options, const dem::PermeabilityProblem& problem, double reynolds,
+                      const std::vector<std::string>& keysSet) = nullptr;
+  dem::PermeabilityResult (*drag)(const dem::PermeabilityProblem& problem, const std::any& options,
+                                  double superficialVelocity, int threads) = nullptr;
 };
 
 const std::vector<FluidModelRow>& fluidModels();

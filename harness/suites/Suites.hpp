@@ -20,6 +20,7 @@ std::unique_ptr<Suite> makePeriodicCellSuite(); // "periodic-cell": DEM-PNM vs D
 std::unique_ptr<Suite>
 makePermeabilitySuite(); // "permeability": SC/FCC/random packings, PNM and LBM (issue 6)
 std::unique_ptr<Suite> makeExpandedBedSuite(); // "expanded-bed": the paper's Table 1 bed and u_mb (issue 17)
+std::unique_ptr<Suite> makeDragSuite(); // "drag": fixed-array drag vs BVK and Tenneti (issue 12 item 5)
 std::unique_ptr<Suite> makeCostSuite(); // "cost": error vs wall time and memory, Pareto front (issue 6)
 
 } // namespace harness
