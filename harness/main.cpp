@@ -229,6 +229,8 @@ int main(int argc, char** argv) {
     code = harness::runCommand(run);
   } else if (permCmd->parsed()) {
     code = harness::permeabilityCommand(perm);
+  } else if (dragCmd->parsed()) {
+    code = harness::dragCommand(drag);
   } else if (umbCmd->parsed()) {
     code = harness::umbCommand(umb);
   } else if (schemaCmd->parsed()) {
