@@ -58,7 +58,10 @@ struct SuiteParameters {
   // DEM-PNM fluid step (exchange interval), in relaxation times; DEM-LBM exchanges every lattice
   // step (its dt follows from the resolution and tau). Each method runs at its own natural step.
   double pnmStepRelaxationTimes = 0.2;
-  int maxSettleBlocks = 8;
+  // Quick: 3 (the whole quick suite must stay under 10 minutes on 2 cores: with 8 blocks the
+  // DEM-LBM settle alone took 99, 125 and 210 s at Re = 0.1, 1, 10 and the quick suite 17 min;
+  // the report then says "not steady" where the trend test is not met). Full: 10.
+  int maxSettleBlocks = 3;
   // DEM-LBM: lattice steps at most to develop the flow through the initial packing at rest
   // before the particles move (lbm::LbmFluidConfig::developFlowMaxSteps).
   long long lbmDevelopMaxSteps = 1500;
