@@ -7,11 +7,14 @@
 //                              (pressure jump along z).
 // Packings: dem::randomPacking, porosity 0.40, radii +-20 %, generated once per N in a periodic
 // cube (the walled variant uses the same spheres in a walled box; spheres may cross the walls).
-// Counters: pores, throats, factor nonzeros and the per-component seconds of one rebuild.
+// Counters: pores, throats, factor nonzeros and the per-component seconds of one rebuild, wall
+// (<name>_s) and process CPU (<name>_cpu_s, all threads: Google Benchmark's "CPU" column is the
+// main thread's only and misses library threads such as CHOLMOD's); process_cpu_s per iteration.
 // Peer (issue 3): YADE 2023.02a FlowEngine, 8000 spheres, one thread: first step 1.2 s walled,
 // 4.4 s periodic, re-solve ~10 ms. Sample run:
 //   build-pnm/bench/porebench_bench --benchmark_filter='BM_Pnm' --benchmark_min_time=1
 #include "dem/PackingGenerator.hpp"
+#include "dem/Stopwatch.hpp"
 #include "dempnm/FlowNetwork.hpp"
 
 #include <benchmark/benchmark.h>
@@ -53,35 +56,46 @@ void reportNetwork(benchmark::State& state, const dempnm::FlowNetwork& net) {
 
 void rebuild(benchmark::State& state, bool periodic, const char* merge = "coincident") {
   const auto& p = benchProblem(static_cast<int>(state.range(0)), periodic);
-  std::map<std::string, double> seconds;
-  double k = 0.0;
+  std::map<std::string, double> seconds, cpuSeconds;
+  double k = 0.0, processCpu = 0.0;
   dempnm::PnmOptions options;
   options.poreMerge = merge;
   for (auto _ : state) {
+    const double cpu0 = dem::processCpuSeconds();
     dempnm::FlowNetwork net(p, options);
     net.solve(1.0);
     net.computeForces();
     k = net.permeability();
     benchmark::DoNotOptimize(k);
+    processCpu += dem::processCpuSeconds() - cpu0;
     for (const auto& [name, s] : net.componentSeconds())
       seconds[name] += s;
+    for (const auto& [name, s] : net.componentCpuSeconds())
+      cpuSeconds[name] += s;
     reportNetwork(state, net);
   }
+  const auto perIteration = [&](double s) { return s / static_cast<double>(state.iterations()); };
   for (const auto& [name, s] : seconds)
-    state.counters[name + "_s"] = s / static_cast<double>(state.iterations());
+    state.counters[name + "_s"] = perIteration(s);
+  for (const auto& [name, s] : cpuSeconds)
+    state.counters[name + "_cpu_s"] = perIteration(s);
+  state.counters["process_cpu_s"] = perIteration(processCpu);
   state.counters["k_over_d2"] = k / (1e-3 * 1e-3);
 }
 
 void resolve(benchmark::State& state, bool periodic) {
   const auto& p = benchProblem(static_cast<int>(state.range(0)), periodic);
   dempnm::FlowNetwork net(p, dempnm::PnmOptions{});
-  double dp = 1.0;
+  double dp = 1.0, processCpu = 0.0;
   for (auto _ : state) {
     dp += 1.0;
+    const double cpu0 = dem::processCpuSeconds();
     net.solve(dp);
+    processCpu += dem::processCpuSeconds() - cpu0;
     benchmark::DoNotOptimize(net.flowRate());
   }
   reportNetwork(state, net);
+  state.counters["process_cpu_s"] = processCpu / static_cast<double>(state.iterations());
 }
 
 void BM_PnmRebuild(benchmark::State& state) {

@@ -55,10 +55,10 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   if (!(options.shapeFactor > 0.0))
     throw std::invalid_argument("pnm: the throat shape factor must be > 0");
 
-  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  dem::Stopwatch stopwatch;
   tess_ = tessellate(problem.packing, faceKinds(problem.packing.periodic, problem.axis),
                      options.wallRadiusFactor, options.ghostMarginDiameters);
-  addSeconds("tessellation", stopwatch.wallSeconds());
+  addSeconds("tessellation", stopwatch);
 
   stopwatch.restart();
   const Vec3 size = problem.packing.box.size();
@@ -69,28 +69,33 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   geom_ = computeGeometry(tess_, problem.packing.box, meanR, options.minThroatLengthFactor,
                           options.walls == "slip");
   solidVolume_ = solidVolume(problem.packing, tess_);
-  addSeconds("geometry", stopwatch.wallSeconds());
+  addSeconds("geometry", stopwatch);
   stopwatch.restart();
   merged_ = mergePores(tess_, geom_, problem.packing.box, mergeOptions(options),
                        options.minThroatLengthFactor * meanR);
-  addSeconds("pore_merge", stopwatch.wallSeconds());
+  addSeconds("pore_merge", stopwatch);
   stopwatch.restart();
   refreshLaws();
-  addSeconds("geometry", stopwatch.wallSeconds());
+  addSeconds("geometry", stopwatch);
 
   stopwatch.restart();
   classifyAndPattern();
+  addSeconds("pattern", stopwatch);
+  stopwatch.restart();
   factorizeViscous();
-  addSeconds("factorisation", stopwatch.wallSeconds());
+  addSeconds("factorisation", stopwatch);
 }
 
-void FlowNetwork::addSeconds(const std::string& name, double s) {
-  for (auto& [n, v] : seconds_)
-    if (n == name) {
-      v += s;
+void FlowNetwork::addSeconds(const std::string& name, const dem::Stopwatch& stopwatch) {
+  const double wall = stopwatch.wallSeconds(), cpu = stopwatch.cpuSeconds();
+  for (std::size_t k = 0; k < seconds_.size(); ++k)
+    if (seconds_[k].first == name) {
+      seconds_[k].second += wall;
+      cpuSeconds_[k].second += cpu;
       return;
     }
-  seconds_.emplace_back(name, s);
+  seconds_.emplace_back(name, wall);
+  cpuSeconds_.emplace_back(name, cpu);
 }
 
 void FlowNetwork::refreshLaws() {
@@ -257,7 +262,7 @@ void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
   if (centres.size() != problem_.packing.size())
     throw std::invalid_argument("pnm: updatePositions got " + std::to_string(centres.size()) +
                                 " centres for " + std::to_string(problem_.packing.size()) + " particles");
-  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  dem::Stopwatch stopwatch;
   for (Site& s : tess_.sites)
     if (s.particle >= 0)
       s.position += centres[s.particle] - problem_.packing.centre[s.particle];
@@ -268,10 +273,10 @@ void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
   updateWindowGeometry(merged_, geom_, problem_.packing.box,
                        options_.minThroatLengthFactor * geom_.meanRadius);
   refreshLaws();
-  addSeconds("geometry", stopwatch.wallSeconds());
+  addSeconds("geometry", stopwatch);
   stopwatch.restart();
   factorizeViscous();
-  addSeconds("factorisation", stopwatch.wallSeconds());
+  addSeconds("factorisation", stopwatch);
 }
 
 void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeRate) {
@@ -279,7 +284,7 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
     throw std::invalid_argument("pnm: the pressure drop must be finite");
   if (!poreVolumeRate.empty() && poreVolumeRate.size() != tess_.pores.size())
     throw std::invalid_argument("pnm: poreVolumeRate needs one value per pore");
-  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  const dem::Stopwatch stopwatch;
   pressureDrop_ = pressureDrop;
   // Unknowns are merged pores, fluxes are per window (PoreMerge.hpp); the cells' dV/dt add up.
   const std::size_t np = merged_.poreCount, nt = merged_.windows.size(), nu = freeIndex_.size();
@@ -467,11 +472,11 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
       }
   }
   expandToCells();
-  addSeconds("solve", stopwatch.wallSeconds());
+  addSeconds("solve", stopwatch);
 }
 
 void FlowNetwork::computeForces() {
-  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  const dem::Stopwatch stopwatch;
   particleForce_.assign(problem_.packing.size(), Vec3{});
   wallForce_.fill(Vec3{});
   lostForce_ = Vec3{};
@@ -509,7 +514,7 @@ void FlowNetwork::computeForces() {
   for (const PoreCap& cap : geom_.caps)
     if (tess_.faceKind[cap.face] == FaceKind::Wall)
       wallForce_[cap.face] -= tess_.faceNormal[cap.face] * (pressure_[cap.pore] * cap.area);
-  addSeconds("forces", stopwatch.wallSeconds());
+  addSeconds("forces", stopwatch);
 }
 
 double FlowNetwork::forceBalanceRelativeError() const {

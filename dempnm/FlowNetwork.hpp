@@ -18,6 +18,7 @@
 #pragma once
 
 #include "dem/Packing.hpp"
+#include "dem/Stopwatch.hpp"
 #include "dempnm/Conductance.hpp"
 #include "dempnm/Permeability.hpp"
 #include "dempnm/PoreGeometry.hpp"
@@ -71,7 +72,10 @@ public:
   long factorNonzeros() const { return solver_.factorNonzeros(); }
 
   dem::PermeabilityResult result() const; // the design.md record, with diagnostics and timings
+  // Wall and process-CPU seconds per component (tessellation, geometry, pore_merge, pattern:
+  // roles, matrix pattern, ordering and symbolic analysis; factorisation: numeric; solve, forces).
   const std::vector<std::pair<std::string, double>>& componentSeconds() const { return seconds_; }
+  const std::vector<std::pair<std::string, double>>& componentCpuSeconds() const { return cpuSeconds_; }
 
 private:
   enum class PoreRole : unsigned char { Free, Inlet, Outlet, Reference, Isolated };
@@ -83,7 +87,7 @@ private:
   double windowDrop(std::size_t w) const; // the same for a window of merged pores
   double windowJump(std::size_t w) const;
   void expandToCells(); // merged-pore pressures and window fluxes -> cells and facets
-  void addSeconds(const std::string& name, double s);
+  void addSeconds(const std::string& name, const dem::Stopwatch& stopwatch);
 
   dem::PermeabilityProblem problem_;
   PnmOptions options_;
@@ -112,7 +116,7 @@ private:
   std::vector<dem::Vec3> particleForce_;
   std::array<dem::Vec3, 6> wallForce_{};
   dem::Vec3 lostForce_;
-  std::vector<std::pair<std::string, double>> seconds_;
+  std::vector<std::pair<std::string, double>> seconds_, cpuSeconds_;
 };
 
 } // namespace dempnm
