@@ -4,6 +4,7 @@
 #include "dempnm/NestedDissection.hpp"
 
 #include <cholmod.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cstring>
@@ -11,6 +12,36 @@
 #include <string>
 
 namespace dempnm {
+
+namespace {
+
+// CHOLMOD 3.0.14 (SuiteSparse 5.12, Debian 12) runs loops of its supernodal numeric
+// factorisation in OpenMP regions with a thread count of its own, which OMP_NUM_THREADS does not
+// lower: a one-thread rebuild of 8 000 spheres had three more threads with 12 % of the perf
+// samples, spinning and waking on the futex (docs/pnm.md, 'Speed'). When the caller runs one
+// thread, the guard makes every region of the call inactive (max-active-levels 0, OpenMP 5.0
+// section 3.2.15), so CHOLMOD runs serially on the calling thread; the parallel loops are
+// independent per row, so the factor is the same bit for bit (test
+// PnmSpeed.OneThreadFactorIsTheMultiThreadFactorBitForBit).
+class SerialWhenOneThread {
+public:
+  SerialWhenOneThread() : saved_(omp_get_max_active_levels()), active_(omp_get_max_threads() == 1) {
+    if (active_)
+      omp_set_max_active_levels(0);
+  }
+  ~SerialWhenOneThread() {
+    if (active_)
+      omp_set_max_active_levels(saved_);
+  }
+  SerialWhenOneThread(const SerialWhenOneThread&) = delete;
+  SerialWhenOneThread& operator=(const SerialWhenOneThread&) = delete;
+
+private:
+  int saved_;
+  bool active_;
+};
+
+} // namespace
 
 struct PressureSolver::Impl {
   cholmod_common common;
@@ -123,7 +154,10 @@ void PressureSolver::factorize(const std::vector<double>& pairWeight,
     v[m.diagPos[m.pairs[k].first]] += w;
     v[m.diagPos[m.pairs[k].second]] += w;
   }
-  cholmod_factorize(m.a, m.l, &m.common);
+  {
+    const SerialWhenOneThread serial;
+    cholmod_factorize(m.a, m.l, &m.common);
+  }
   if (m.common.status == CHOLMOD_NOT_POSDEF || m.common.status < CHOLMOD_OK)
     throw std::runtime_error("pnm pressure solver: the pressure matrix is not positive definite (CHOLMOD "
                              "status " +
@@ -134,6 +168,7 @@ void PressureSolver::factorize(const std::vector<double>& pairWeight,
 void PressureSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {
   Impl& m = *impl_;
   std::copy(rhs.begin(), rhs.end(), static_cast<double*>(m.b->x));
+  const SerialWhenOneThread serial;
   if (!cholmod_solve2(CHOLMOD_A, m.l, m.b, nullptr, &m.x, nullptr, &m.y, &m.e, &m.common))
     throw std::runtime_error("pnm pressure solver: cholmod_solve2 failed");
   const auto* xs = static_cast<const double*>(m.x->x);

@@ -33,3 +33,9 @@ add_executable(pnm_laws_test pnm_laws_test.cpp)
 target_include_directories(pnm_laws_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pnm_laws_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
 gtest_discover_tests(pnm_laws_test PROPERTIES LABELS unit)
+# Speed changes leave results unchanged (issue 11, item 5).
+add_executable(pnm_speed_test pnm_speed_test.cpp)
+target_include_directories(pnm_speed_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pnm_speed_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options
+                                             OpenMP::OpenMP_CXX)
+gtest_discover_tests(pnm_speed_test PROPERTIES LABELS unit)
