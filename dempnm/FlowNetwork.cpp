@@ -100,6 +100,19 @@ void FlowNetwork::addSeconds(const std::string& name, const dem::Stopwatch& stop
 
 void FlowNetwork::refreshLaws() {
   laws_ = throatLaws(merged_.windowGeometry, *law_, {problem_.viscosity, options_.shapeFactor});
+  // The facet and window areas that share a window's flux among its facets, laid out per facet
+  // so that expandToCells streams them (re-solve cost; same operands, so the same bits).
+  invConductance_.resize(laws_.size());
+  for (std::size_t w = 0; w < laws_.size(); ++w)
+    invConductance_[w] = laws_[w].conductance > 0.0 ? 1.0 / laws_[w].conductance : INFINITY;
+  const std::size_t nt = tess_.throats.size();
+  facetArea_.resize(nt);
+  facetWindowArea_.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const int w = merged_.windowOf[t];
+    facetArea_[t] = geom_.throats[t].fluidArea;
+    facetWindowArea_[t] = w < 0 ? 0.0 : merged_.windowGeometry[w].fluidArea;
+  }
 }
 
 double FlowNetwork::jumpSign(std::size_t t) const {
@@ -232,9 +245,8 @@ void FlowNetwork::expandToCells() {
     pressure_[c] =
         poreP_[merged_.poreOf[c]] + (periodicAxis ? merged_.offset[c][problem_.axis] * pressureDrop_ : 0.0);
   for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
-    const int w = merged_.windowOf[t];
-    const double af = w < 0 ? 0.0 : merged_.windowGeometry[w].fluidArea;
-    flux_[t] = af > 0.0 ? merged_.windowSign[t] * windowQ_[w] * geom_.throats[t].fluidArea / af : 0.0;
+    const double af = facetWindowArea_[t];
+    flux_[t] = af > 0.0 ? merged_.windowSign[t] * windowQ_[merged_.windowOf[t]] * facetArea_[t] / af : 0.0;
   }
 }
 
@@ -320,15 +332,14 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
     poreP_[freeIndex_[u]] = x[u];
 
   // Fluxes, residual and flow rate for the current pressures.
-  std::vector<double> invG(nt), bq(nt, 0.0), residual(nu);
-  for (std::size_t t = 0; t < nt; ++t) {
-    invG[t] = laws_[t].conductance > 0.0 ? 1.0 / laws_[t].conductance : INFINITY;
-    if (options_.inertial) {
+  const std::vector<double>& invG = invConductance_;
+  std::vector<double> bq(nt, 0.0), residual(nu);
+  if (options_.inertial)
+    for (std::size_t t = 0; t < nt; ++t) {
       const Window& win = merged_.windows[t];
       bq[t] = inertialLaw_->function(merged_.windowGeometry[t], laws_[t], merged_.voidVolume[win.pore[0]],
                                      merged_.voidVolume[win.pore[1]], problem_.density);
     }
-  }
   const bool periodicAxis = problem_.packing.periodic[problem_.axis];
   auto evaluate = [&]() {
     std::fill(residual.begin(), residual.end(), 0.0);

@@ -97,6 +97,7 @@ private:
   const ConductanceLaw* law_ = nullptr;
   const InertialLaw* inertialLaw_ = nullptr;
   std::vector<ThroatLaw> laws_;
+  std::vector<double> invConductance_; // 1 / g per window (infinite for a sealed window)
   std::vector<PoreRole> role_;
   std::vector<int> unknown_;   // pore -> unknown index or -1
   std::vector<int> freeIndex_; // unknown -> pore
@@ -111,8 +112,9 @@ private:
   double pressureDrop_ = 0.0, flowRate_ = 0.0, flowRateOut_ = 0.0, massResidual_ = 0.0;
   int newtonIterations_ = 0;
   int chordIterations_ = 0;
-  std::vector<double> poreP_, windowQ_; // merged pores, windows
-  std::vector<double> pressure_, flux_; // cells, facets
+  std::vector<double> poreP_, windowQ_;             // merged pores, windows
+  std::vector<double> pressure_, flux_;             // cells, facets
+  std::vector<double> facetArea_, facetWindowArea_; // per facet: A_f of the facet, of its window
   std::vector<dem::Vec3> particleForce_;
   std::array<dem::Vec3, 6> wallForce_{};
   dem::Vec3 lostForce_;
