@@ -12,8 +12,8 @@
 // permeability suite).
 //
 // The cost split by component comes from PermeabilityResult::component_wall_s (PNM: tessellation,
-// geometry, factorisation, solve, forces; LBM: mapping, bounce_back = moving bounce-back with the
-// momentum exchange, collide_stream, open_boundaries). The DEM split (contacts, integration, ...)
+// geometry, pore_merge, pattern, factorisation, solve, forces; LBM: mapping, bounce_back = moving bounce-back
+// with the momentum exchange, collide_stream, open_boundaries). The DEM split (contacts, integration, ...)
 // needs coupled runs: it is read from the periodic-cell suite's summary.json (its cases carry
 // dem::Simulation::effectWallSeconds() in effect_wall_s) — the file named by
 // POREBENCH_PERIODIC_CELL_SUMMARY, else <out>/periodic-cell/summary.json if present, else (full
