@@ -55,10 +55,10 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   if (!(options.shapeFactor > 0.0))
     throw std::invalid_argument("pnm: the throat shape factor must be > 0");
 
-  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  dem::Stopwatch stopwatch;
   tess_ = tessellate(problem.packing, faceKinds(problem.packing.periodic, problem.axis),
                      options.wallRadiusFactor, options.ghostMarginDiameters);
-  addSeconds("tessellation", stopwatch.wallSeconds());
+  addSeconds("tessellation", stopwatch);
 
   stopwatch.restart();
   const Vec3 size = problem.packing.box.size();
@@ -69,32 +69,50 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   geom_ = computeGeometry(tess_, problem.packing.box, meanR, options.minThroatLengthFactor,
                           options.walls == "slip");
   solidVolume_ = solidVolume(problem.packing, tess_);
-  addSeconds("geometry", stopwatch.wallSeconds());
+  addSeconds("geometry", stopwatch);
   stopwatch.restart();
   merged_ = mergePores(tess_, geom_, problem.packing.box, mergeOptions(options),
                        options.minThroatLengthFactor * meanR);
-  addSeconds("pore_merge", stopwatch.wallSeconds());
+  addSeconds("pore_merge", stopwatch);
   stopwatch.restart();
   refreshLaws();
-  addSeconds("geometry", stopwatch.wallSeconds());
+  addSeconds("geometry", stopwatch);
 
   stopwatch.restart();
   classifyAndPattern();
+  addSeconds("pattern", stopwatch);
+  stopwatch.restart();
   factorizeViscous();
-  addSeconds("factorisation", stopwatch.wallSeconds());
+  addSeconds("factorisation", stopwatch);
 }
 
-void FlowNetwork::addSeconds(const std::string& name, double s) {
-  for (auto& [n, v] : seconds_)
-    if (n == name) {
-      v += s;
+void FlowNetwork::addSeconds(const std::string& name, const dem::Stopwatch& stopwatch) {
+  const double wall = stopwatch.wallSeconds(), cpu = stopwatch.cpuSeconds();
+  for (std::size_t k = 0; k < seconds_.size(); ++k)
+    if (seconds_[k].first == name) {
+      seconds_[k].second += wall;
+      cpuSeconds_[k].second += cpu;
       return;
     }
-  seconds_.emplace_back(name, s);
+  seconds_.emplace_back(name, wall);
+  cpuSeconds_.emplace_back(name, cpu);
 }
 
 void FlowNetwork::refreshLaws() {
   laws_ = throatLaws(merged_.windowGeometry, *law_, {problem_.viscosity, options_.shapeFactor});
+  // The facet and window areas that share a window's flux among its facets, laid out per facet
+  // so that expandToCells streams them (re-solve cost; same operands, so the same bits).
+  invConductance_.resize(laws_.size());
+  for (std::size_t w = 0; w < laws_.size(); ++w)
+    invConductance_[w] = laws_[w].conductance > 0.0 ? 1.0 / laws_[w].conductance : INFINITY;
+  const std::size_t nt = tess_.throats.size();
+  facetArea_.resize(nt);
+  facetWindowArea_.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const int w = merged_.windowOf[t];
+    facetArea_[t] = geom_.throats[t].fluidArea;
+    facetWindowArea_[t] = w < 0 ? 0.0 : merged_.windowGeometry[w].fluidArea;
+  }
 }
 
 double FlowNetwork::jumpSign(std::size_t t) const {
@@ -227,9 +245,8 @@ void FlowNetwork::expandToCells() {
     pressure_[c] =
         poreP_[merged_.poreOf[c]] + (periodicAxis ? merged_.offset[c][problem_.axis] * pressureDrop_ : 0.0);
   for (std::size_t t = 0; t < tess_.throats.size(); ++t) {
-    const int w = merged_.windowOf[t];
-    const double af = w < 0 ? 0.0 : merged_.windowGeometry[w].fluidArea;
-    flux_[t] = af > 0.0 ? merged_.windowSign[t] * windowQ_[w] * geom_.throats[t].fluidArea / af : 0.0;
+    const double af = facetWindowArea_[t];
+    flux_[t] = af > 0.0 ? merged_.windowSign[t] * windowQ_[merged_.windowOf[t]] * facetArea_[t] / af : 0.0;
   }
 }
 
@@ -257,7 +274,7 @@ void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
   if (centres.size() != problem_.packing.size())
     throw std::invalid_argument("pnm: updatePositions got " + std::to_string(centres.size()) +
                                 " centres for " + std::to_string(problem_.packing.size()) + " particles");
-  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  dem::Stopwatch stopwatch;
   for (Site& s : tess_.sites)
     if (s.particle >= 0)
       s.position += centres[s.particle] - problem_.packing.centre[s.particle];
@@ -268,10 +285,10 @@ void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
   updateWindowGeometry(merged_, geom_, problem_.packing.box,
                        options_.minThroatLengthFactor * geom_.meanRadius);
   refreshLaws();
-  addSeconds("geometry", stopwatch.wallSeconds());
+  addSeconds("geometry", stopwatch);
   stopwatch.restart();
   factorizeViscous();
-  addSeconds("factorisation", stopwatch.wallSeconds());
+  addSeconds("factorisation", stopwatch);
 }
 
 void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeRate) {
@@ -279,7 +296,7 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
     throw std::invalid_argument("pnm: the pressure drop must be finite");
   if (!poreVolumeRate.empty() && poreVolumeRate.size() != tess_.pores.size())
     throw std::invalid_argument("pnm: poreVolumeRate needs one value per pore");
-  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  const dem::Stopwatch stopwatch;
   pressureDrop_ = pressureDrop;
   // Unknowns are merged pores, fluxes are per window (PoreMerge.hpp); the cells' dV/dt add up.
   const std::size_t np = merged_.poreCount, nt = merged_.windows.size(), nu = freeIndex_.size();
@@ -315,15 +332,14 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
     poreP_[freeIndex_[u]] = x[u];
 
   // Fluxes, residual and flow rate for the current pressures.
-  std::vector<double> invG(nt), bq(nt, 0.0), residual(nu);
-  for (std::size_t t = 0; t < nt; ++t) {
-    invG[t] = laws_[t].conductance > 0.0 ? 1.0 / laws_[t].conductance : INFINITY;
-    if (options_.inertial) {
+  const std::vector<double>& invG = invConductance_;
+  std::vector<double> bq(nt, 0.0), residual(nu);
+  if (options_.inertial)
+    for (std::size_t t = 0; t < nt; ++t) {
       const Window& win = merged_.windows[t];
       bq[t] = inertialLaw_->function(merged_.windowGeometry[t], laws_[t], merged_.voidVolume[win.pore[0]],
                                      merged_.voidVolume[win.pore[1]], problem_.density);
     }
-  }
   const bool periodicAxis = problem_.packing.periodic[problem_.axis];
   auto evaluate = [&]() {
     std::fill(residual.begin(), residual.end(), 0.0);
@@ -467,11 +483,11 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
       }
   }
   expandToCells();
-  addSeconds("solve", stopwatch.wallSeconds());
+  addSeconds("solve", stopwatch);
 }
 
 void FlowNetwork::computeForces() {
-  const dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  const dem::Stopwatch stopwatch;
   particleForce_.assign(problem_.packing.size(), Vec3{});
   wallForce_.fill(Vec3{});
   lostForce_ = Vec3{};
@@ -509,7 +525,7 @@ void FlowNetwork::computeForces() {
   for (const PoreCap& cap : geom_.caps)
     if (tess_.faceKind[cap.face] == FaceKind::Wall)
       wallForce_[cap.face] -= tess_.faceNormal[cap.face] * (pressure_[cap.pore] * cap.area);
-  addSeconds("forces", stopwatch.wallSeconds());
+  addSeconds("forces", stopwatch);
 }
 
 double FlowNetwork::forceBalanceRelativeError() const {
