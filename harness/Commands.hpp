@@ -6,6 +6,8 @@
 //   4  `suite --strict` and at least one case failed
 #pragma once
 
+#include "harness/Json.hpp"
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -80,5 +82,9 @@ int umbCommand(const UmbCommandOptions& options);
 
 // Threads the run will use (OpenMP max threads after applying `requested`; 0 keeps the default).
 int applyThreads(int requested);
+
+// A command's result: printed to stdout as indented JSON and, when `file` is not empty, written
+// there atomically (Output.hpp). kExitOk, or kExitRunFailed with the error on stderr if the write fails.
+int printResultJson(const Json& result, const std::filesystem::path& file);
 
 } // namespace harness

@@ -70,17 +70,7 @@ int dragCommand(const DragCommandOptions& o) {
     diagnostics[name] = value;
   j["diagnostics"] = diagnostics;
   j["fluid"] = o.input.fluid;
-  const std::string text = j.dump(2) + "\n";
-  std::cout << text;
-  if (!o.input.json.empty()) {
-    try {
-      writeTextAtomically(o.input.json, text);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return kExitRunFailed;
-    }
-  }
-  return kExitOk;
+  return printResultJson(j, o.input.json);
 }
 
 } // namespace harness

@@ -1,6 +1,7 @@
 // Output: see Output.hpp.
 #include "harness/Output.hpp"
 
+#include "harness/Commands.hpp"
 #include "harness/Progress.hpp"
 
 #include <fmt/format.h>
@@ -11,11 +12,26 @@
 #include <ctime>
 #include <fcntl.h>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 #include <sys/resource.h>
 #include <unistd.h>
 
 namespace harness {
+
+int printResultJson(const Json& result, const std::filesystem::path& file) {
+  const std::string text = result.dump(2) + "\n";
+  std::cout << text;
+  if (file.empty())
+    return kExitOk;
+  try {
+    writeTextAtomically(file, text);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
 
 namespace fs = std::filesystem;
 

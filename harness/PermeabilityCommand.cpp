@@ -198,17 +198,7 @@ int permeabilityCommand(const PermeabilityCommandOptions& o) {
     diagnostics[name] = value;
   j["diagnostics"] = diagnostics;
   j["fluid"] = o.fluid;
-  const std::string text = j.dump(2) + "\n";
-  std::cout << text;
-  if (!o.json.empty()) {
-    try {
-      writeTextAtomically(o.json, text);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return kExitRunFailed;
-    }
-  }
-  return kExitOk;
+  return printResultJson(j, o.json);
 }
 
 } // namespace harness

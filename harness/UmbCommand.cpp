@@ -135,17 +135,7 @@ int umbCommand(const UmbCommandOptions& o) {
     std::cerr << "error: umb: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const std::string text = j.dump(2) + "\n";
-  std::cout << text;
-  if (!o.json.empty()) {
-    try {
-      writeTextAtomically(o.json, text);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return kExitRunFailed;
-    }
-  }
-  return kExitOk;
+  return printResultJson(j, o.json);
 }
 
 } // namespace harness
