@@ -23,6 +23,7 @@ opened with it and must give a non-empty dataset. Exit 77 (ctest SKIP) when h5py
 import json
 import math
 import os
+import shutil
 import random
 import subprocess
 import sys
@@ -172,7 +173,7 @@ def lattice_case(exe, work, packing, box):
 
 def contact_case(exe, source, work):
     out = os.path.join(work, "two")
-    run([exe, "run", os.path.join(source, "cases/dem/two_spheres.toml"), "--set", "output.interval=2e-5",
+    run([exe, "run", os.path.join(source, "cases/dem/two_spheres.toml"), "--set", "output.views=true", "--set", "output.interval=2e-5",
          "--out", out])
     xdmf = os.path.join(out, "contacts.xdmf")
     grids = xdmf_items(xdmf)
@@ -200,7 +201,7 @@ def contact_case(exe, source, work):
 
 def coupled_case(exe, source, work):
     out = os.path.join(work, "bed")
-    run([exe, "run", os.path.join(source, "cases/fluid/pnm_fixed_bed.toml"), "--set", "output.interval=2e-4",
+    run([exe, "run", os.path.join(source, "cases/fluid/pnm_fixed_bed.toml"), "--set", "output.views=true", "--set", "output.interval=2e-4",
          "--out", out])
     grids = xdmf_items(os.path.join(out, "network.xdmf"))
     times = [gr["time"] for gr in grids]
@@ -210,7 +211,7 @@ def coupled_case(exe, source, work):
 
 def coupled_lattice_case(exe, source, work):
     out = os.path.join(work, "array")
-    run([exe, "run", os.path.join(source, "cases/fluid/lbm_sphere_array.toml"), "--set", "run.duration=0.01",
+    run([exe, "run", os.path.join(source, "cases/fluid/lbm_sphere_array.toml"), "--set", "output.views=true", "--set", "run.duration=0.01",
          "--set", "output.interval=0.005", "--out", out])
     grids = xdmf_items(os.path.join(out, "lattice.xdmf"))
     check(len(grids) >= 3 and [g["time"] for g in grids] == sorted(g["time"] for g in grids),
@@ -223,6 +224,7 @@ def coupled_lattice_case(exe, source, work):
 
 
 def main(exe, source, work):
+    shutil.rmtree(work, ignore_errors=True)  # no file of an earlier run may pass a check
     os.makedirs(work, exist_ok=True)
     packing, box = network_case(exe, work)
     lattice_case(exe, work, packing, box)
