@@ -1,6 +1,8 @@
 // Mapping: see Mapping.hpp.
 #include "lbm/Mapping.hpp"
 
+#include "lbm/SphereCells.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -113,42 +115,16 @@ void Geometry::mapParticles(std::span<const LatticeSphere> spheres, BoundaryLaw 
   covered_.clear();
   uncovered_.clear();
 
-  for (std::size_t p = 0; p < spheres.size(); ++p) {
-    const LatticeSphere& s = spheres[p];
-    const double r2 = s.radius * s.radius;
-    int lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = static_cast<int>(std::ceil(s.centre[a] - s.radius));
-      hi[a] = static_cast<int>(std::floor(s.centre[a] + s.radius));
-    }
-    for (int uz = lo[2]; uz <= hi[2]; ++uz)
-      for (int uy = lo[1]; uy <= hi[1]; ++uy)
-        for (int ux = lo[0]; ux <= hi[0]; ++ux) {
-          const dem::Vec3 arm{ux - s.centre.x, uy - s.centre.y, uz - s.centre.z};
-          if (dem::norm2(arm) >= r2)
-            continue;
-          int w[3] = {ux, uy, uz};
-          bool inside = true;
-          for (int a = 0; a < 3; ++a) {
-            if (w[a] < 0 || w[a] >= n[a]) {
-              if (!periodic_[a]) {
-                inside = false;
-                break;
-              }
-              w[a] = ((w[a] % n[a]) + n[a]) % n[a];
-            }
-          }
-          if (!inside)
-            continue;
-          const std::size_t c = shape_.index(w[0], w[1], w[2]);
-          if (owner_[c] != Fluid)
-            continue; // static cell, or already covered by another sphere
-          owner_[c] = static_cast<std::int32_t>(p);
-          particleCells_.push_back(static_cast<std::uint32_t>(c));
-          particleArms_.push_back(arm);
-          particleXyz_.push_back({w[0], w[1], w[2]});
-        }
-  }
+  for (std::size_t p = 0; p < spheres.size(); ++p)
+    forEachCoveredNode(spheres[p], shape_, periodic_,
+                       [&](std::size_t c, const dem::Vec3& arm, const std::array<int, 3>& w) {
+                         if (owner_[c] != Fluid)
+                           return; // static cell, or already covered by another sphere
+                         owner_[c] = static_cast<std::int32_t>(p);
+                         particleCells_.push_back(static_cast<std::uint32_t>(c));
+                         particleArms_.push_back(arm);
+                         particleXyz_.push_back(w);
+                       });
 
   // Particle cells in lattice order (a counting sort by row z, y): with the links bucketed by
   // direction below, the bounce-back then reads each population array in increasing address

@@ -20,6 +20,7 @@
 // Falls back to mapParticles when the spheres changed in number or radius, one moved by m or more,
 // or an overlap exceeds M; the first call maps in full.
 #include "lbm/Mapping.hpp"
+#include "lbm/SphereCells.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -128,35 +129,15 @@ void Geometry::restoreFullCellList() {
   particleCells_.clear();
   particleArms_.clear();
   particleXyz_.clear();
-  for (std::size_t p = 0; p < mapped_.size(); ++p) {
-    const LatticeSphere& s = mapped_[p];
-    const double r2 = s.radius * s.radius;
-    int lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = static_cast<int>(std::ceil(s.centre[a] - s.radius));
-      hi[a] = static_cast<int>(std::floor(s.centre[a] + s.radius));
-    }
-    for (int uz = lo[2]; uz <= hi[2]; ++uz)
-      for (int uy = lo[1]; uy <= hi[1]; ++uy)
-        for (int ux = lo[0]; ux <= hi[0]; ++ux) {
-          const dem::Vec3 arm{ux - s.centre.x, uy - s.centre.y, uz - s.centre.z};
-          if (dem::norm2(arm) >= r2)
-            continue;
-          int w[3] = {ux, uy, uz};
-          bool inside = true;
-          for (int a = 0; a < 3 && inside; ++a)
-            if (w[a] < 0 || w[a] >= n[a]) {
-              inside = periodic_[a];
-              w[a] = ((w[a] % n[a]) + n[a]) % n[a];
-            }
-          const std::size_t c = shape_.index(w[0], w[1], w[2]);
-          if (!inside || owner_[c] != static_cast<std::int32_t>(p))
-            continue;
-          particleCells_.push_back(static_cast<std::uint32_t>(c));
-          particleArms_.push_back(arm);
-          particleXyz_.push_back({w[0], w[1], w[2]});
-        }
-  }
+  for (std::size_t p = 0; p < mapped_.size(); ++p)
+    forEachCoveredNode(mapped_[p], shape_, periodic_,
+                       [&](std::size_t c, const dem::Vec3& arm, const std::array<int, 3>& w) {
+                         if (owner_[c] != static_cast<std::int32_t>(p))
+                           return;
+                         particleCells_.push_back(static_cast<std::uint32_t>(c));
+                         particleArms_.push_back(arm);
+                         particleXyz_.push_back(w);
+                       });
   sortParticleCellsByRow();
   overlapMargin_ = -1.0;
 }
