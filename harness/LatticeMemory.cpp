@@ -1,6 +1,8 @@
 // LatticeMemory: see LatticeMemory.hpp.
 #include "harness/LatticeMemory.hpp"
 
+#include "lbm/Solver.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,7 +17,13 @@ double lbmLatticeBytes(const dem::Box& box, const std::array<bool, 3>& periodic,
   double cells = 1.0;
   for (int k = 0; k < 3; ++k)
     cells *= std::max(1.0, std::round(box.size()[k] / dx)) + (periodic[k] ? 0.0 : 2.0);
-  return cells * (2.0 * 19.0 * (singlePrecision ? 4.0 : 8.0) + 16.0);
+  return cells * (populationLattices() * 19.0 * (singlePrecision ? 4.0 : 8.0) + 16.0);
+}
+
+double populationLattices() {
+  // Single precision always runs in place (lbm/Solver.cpp, Solver::create); double runs in place
+  // with the solver's default kernel, which every harness path uses.
+  return lbm::isInPlace(lbm::SolverConfig{}.kernel) ? 1.0 : 2.0;
 }
 
 double physicalMemoryBytes() {

@@ -310,14 +310,15 @@ TEST(SceneParticles, AGeneratedSourceBeyondTheParticleLimitIsRefusedBeforeItIsGe
 
 TEST(LatticeMemory, TheEstimateCountsCellsAndTheAllowedResolutionFits) {
   // A 1 cm cube, 1 mm spheres, 10 cells per diameter: 100 cells per side, + 2 boundary layers on
-  // each non-periodic axis; 2 x 19 doubles + 16 B per cell.
+  // each non-periodic axis; 19 doubles (one in-place lattice) + 16 B per cell.
   const dem::Box box{{0.0, 0.0, 0.0}, {0.01, 0.01, 0.01}};
-  const double perCell = 2.0 * 19.0 * 8.0 + 16.0;
+  ASSERT_EQ(harness::populationLattices(), 1.0) << "the harness's LBM solver streams in place";
+  const double perCell = 19.0 * 8.0 + 16.0;
   EXPECT_DOUBLE_EQ(harness::lbmLatticeBytes(box, {true, true, true}, 1e-3, 10.0, false), 1e6 * perCell);
   EXPECT_DOUBLE_EQ(harness::lbmLatticeBytes(box, {true, true, false}, 1e-3, 10.0, false),
                    1e4 * 102.0 * perCell);
   EXPECT_DOUBLE_EQ(harness::lbmLatticeBytes(box, {true, true, true}, 1e-3, 10.0, true),
-                   1e6 * (2.0 * 19.0 * 4.0 + 16.0));
+                   1e6 * (19.0 * 4.0 + 16.0));
   // An absurd resolution is a huge number, not an overflow.
   EXPECT_GT(harness::lbmLatticeBytes(box, {false, false, false}, 1e-3, 1e7, false), 1e20);
 
