@@ -24,6 +24,12 @@ find_package(toml11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# MPI is optional (issue 13): with it, `mpirun -np N porebench permeability --fluid lbm` splits the
+# lattice into slabs (lbm/Decomposition.hpp); without it every run is one rank.
+option(POREBENCH_MPI "Build the LBM slab decomposition over MPI when an MPI library is found" ON)
+if(POREBENCH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 add_library(porebench_options INTERFACE)
 # -Wno-missing-field-initializers: the parameter tables (dem/Params.hpp) are designated

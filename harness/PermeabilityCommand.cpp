@@ -18,6 +18,7 @@
 #include "harness/SceneError.hpp"
 #include "harness/TomlTable.hpp"
 #include "harness/models/FluidModels.hpp"
+#include "lbm/Decomposition.hpp"
 #include "lbm/Permeability.hpp"
 
 #include <fmt/format.h>
@@ -161,6 +162,11 @@ int permeabilityCommand(const PermeabilityCommandOptions& o) {
     return kExitBadInput;
   }
   applyThreads(o.threads);
+  // Started by mpirun with more than one rank: the LBM splits its lattice into slabs
+  // (lbm/Decomposition.hpp), every rank computes the same result and rank 0 alone reports it.
+  const lbm::Communicator* world = o.fluid == "lbm" ? lbm::mpiWorld() : nullptr;
+  if (world)
+    std::any_cast<lbm::LbmOptions&>(in.options).comm = world;
   dem::PermeabilityResult r;
   try {
     r = o.out.empty() ? in.model->permeability(in.problem, in.options, o.threads)
@@ -189,6 +195,8 @@ int permeabilityCommand(const PermeabilityCommandOptions& o) {
     diagnostics[name] = value;
   j["diagnostics"] = diagnostics;
   j["fluid"] = o.fluid;
+  if (world && world->rank() != 0)
+    return 0;
   return printResultJson(j, o.json);
 }
 

@@ -57,7 +57,7 @@ void Geometry::buildWallLinks() {
     for (int y = 0; y < shape_.ny; ++y)
       for (int x = 0; x < shape_.nx; ++x) {
         const std::size_t c = shape_.index(x, y, z);
-        if (staticOwner_[c] != Fluid)
+        if (staticOwner_[c] != Fluid || !linksFrom(c))
           continue;
         for (int i = 1; i < Q; ++i) {
           std::uint32_t s;
@@ -142,7 +142,7 @@ void Geometry::mapCells(std::span<const LatticeSphere> spheres) {
   uncovered_.clear();
 
   for (std::size_t p = 0; p < spheres.size(); ++p)
-    forEachCoveredNode(spheres[p], shape_, periodic_,
+    forEachCoveredNode(spheres[p], shape_, periodic_, zWindow_,
                        [&](std::size_t c, const dem::Vec3& arm, const std::array<int, 3>& w) {
                          if (owner_[c] != Fluid)
                            return; // static cell, or already covered by another sphere
@@ -247,7 +247,7 @@ void Geometry::buildParticleLinks(std::span<const LatticeSphere> spheres, Bounda
           f = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(sc) + offset_[d3q19::opposite(i)]);
         else if (!neighbour(x, y, z, d3q19::opposite(i), f))
           continue;
-        if (owner_[f] == Fluid) {
+        if (owner_[f] == Fluid && linksFrom(f)) {
           mask |= 1u << i;
           ++mine[i];
         }

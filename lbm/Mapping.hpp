@@ -56,6 +56,17 @@ struct Link {
 // links with the same fields (tests LbmIncrementalMapping.*).
 enum class MappingScheme { Surface, Shell, Full };
 
+// A slab of the z axis (lbm/Decomposition.hpp): local plane k is global plane offset + k of a z
+// axis of `period` planes (period 0: the global axis is not periodic, so planes off it are not
+// covered), and only the fluid cells of the local planes [linkLo, linkHi) get links (the halo
+// planes' cells are updated only to be overwritten). Inactive (period < 0): the plain lattice.
+struct ZWindow {
+  int offset = 0;
+  int period = -1;
+  int linkLo = 0, linkHi = 0;
+  bool active() const { return period >= 0; }
+};
+
 class Geometry {
 public:
   static constexpr std::int32_t Fluid = -1;
@@ -68,6 +79,11 @@ public:
   std::int32_t owner(std::size_t cell) const { return owner_[cell]; }
   const std::vector<std::int32_t>& owners() const { return owner_; }
   bool periodic(int axis) const { return periodic_[axis]; }
+
+  // Slab decomposition: set before the static cells and the first mapParticles call; mapParticles
+  // (the Full scheme) is the only one that honours it.
+  void setZWindow(const ZWindow& window) { zWindow_ = window; }
+  const ZWindow& zWindow() const { return zWindow_; }
 
   // Static cells, set before the first mapParticles call.
   void setStatic(int x, int y, int z, std::int32_t code);
@@ -133,8 +149,17 @@ private:
   dem::Vec3 unwrappedArm(std::uint32_t cell, const LatticeSphere& s) const;
   double shellDepth() const;
 
+  // The fluid cell c gets links (always, unless a slab window restricts the planes).
+  bool linksFrom(std::size_t c) const {
+    if (!zWindow_.active())
+      return true;
+    const std::size_t plane = static_cast<std::size_t>(shape_.sx) * shape_.ny;
+    return c >= plane * zWindow_.linkLo && c < plane * zWindow_.linkHi;
+  }
+
   GridShape shape_;
   std::array<bool, 3> periodic_;
+  ZWindow zWindow_;
   std::vector<std::int32_t> owner_;
   std::vector<std::int32_t> staticOwner_;
   std::vector<std::uint32_t> particleCells_;

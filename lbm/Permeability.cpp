@@ -8,6 +8,7 @@
 #include "lbm/Permeability.hpp"
 
 #include "dem/Stopwatch.hpp"
+#include "lbm/Decomposition.hpp"
 #include "lbm/FieldSample.hpp"
 #include "lbm/Lattice.hpp"
 #include "lbm/Solver.hpp"
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,11 +82,47 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
                          "U_s = Re nu / d)");
   }
 
+  // Slab decomposition (Decomposition.hpp): this rank holds the global z planes [z0, z0 + planes)
+  // as its local planes 1 .. planes and one halo plane on each side; local plane z is global plane
+  // z + zOff. One rank: the whole lattice, no halo.
+  const Communicator* comm = options.comm && options.comm->size() > 1 ? options.comm : nullptr;
+  Slab slab{0, cells[2]};
+  if (comm) {
+    slab = slabOf(cells[2], comm->rank(), comm->size());
+    if (slab.planes < 2)
+      throw std::invalid_argument(
+          "lbm permeability: " + std::to_string(comm->size()) + " ranks split the " +
+          std::to_string(cells[2]) +
+          " z planes into slabs of fewer than 2; use fewer ranks or raise --resolution");
+    if (options.fields)
+      throw std::invalid_argument("lbm permeability: --out (the views) needs one rank; run without mpirun");
+  }
+  const int halo = comm ? 1 : 0;
+  const int zOff = slab.z0 - halo;
+  const int nzLocal = slab.planes + 2 * halo;
+  const int zOwnedLo = halo, zOwnedHi = nzLocal - halo; // owned local planes [lo, hi)
+  const std::array<int, 3> local = {cells[0], cells[1], nzLocal};
+  // Global plane of local plane z, wrapped on a periodic z (a halo across the end of a walled z
+  // axis lies off the lattice: < 0 or >= cells[2]).
+  auto globalZ = [&](int z) {
+    const int g = z + zOff;
+    return pk.periodic[2] ? (g % cells[2] + cells[2]) % cells[2] : g;
+  };
+  // Sums over ranks (in rank order): no-op on one rank.
+  auto sumRanks = [&](std::span<double> v) {
+    if (comm)
+      comm->sumOrdered(v);
+  };
+
   SolverConfig cfg;
   cfg.nx = cells[0];
   cfg.ny = cells[1];
-  cfg.nz = cells[2];
+  cfg.nz = nzLocal;
   cfg.periodic = pk.periodic;
+  if (comm) {
+    cfg.periodic[2] = false; // the halos stand for the neighbours (the sweep wraps in memory)
+    cfg.mapping = MappingScheme::Full;
+  }
   cfg.collision = options.collision;
   cfg.precision = options.precision;
   cfg.boundaryLaw = options.boundaryLaw;
@@ -94,6 +132,10 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     omp_set_num_threads(options.threads);
   auto solver = Solver::create(cfg);
   Geometry& geo = solver->geometry();
+  if (comm) {
+    geo.setZWindow({zOff, pk.periodic[2] ? cells[2] : 0, zOwnedLo, zOwnedHi});
+    solver->setDecomposition(comm, pk.periodic[2]);
+  }
   const bool open = !pk.periodic[axis];
   if (open) {
     OpenPlane in;
@@ -103,20 +145,33 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     OpenPlane out = in;
     out.index = cells[axis] - 1;
     out.inwardStep = -1;
-    solver->addOpenPlane(in);
-    solver->addOpenPlane(out);
+    for (OpenPlane p : {in, out}) {
+      if (axis == 2)
+        p.index -= zOff; // a local plane; a halo copy of an open plane is only marked
+      if (axis != 2 || (p.index >= zOwnedLo && p.index < zOwnedHi))
+        solver->addOpenPlane(p);
+      else if (p.index >= 0 && p.index < nzLocal)
+        for (int y = 0; y < cells[1]; ++y)
+          for (int x = 0; x < cells[0]; ++x)
+            geo.setStatic(x, y, p.index, Geometry::Open);
+    }
   }
   for (int a = 0; a < 3; ++a) {
     if (pk.periodic[a] || a == axis)
       continue;
-    for (int z = 0; z < cells[2]; ++z)
+    for (int z = 0; z < nzLocal; ++z)
       for (int y = 0; y < cells[1]; ++y)
         for (int x = 0; x < cells[0]; ++x) {
-          const int k = a == 0 ? x : (a == 1 ? y : z);
-          if (k == 0 || k == cells[a] - 1)
+          const int k = a == 0 ? x : (a == 1 ? y : globalZ(z));
+          if (k <= 0 || k >= cells[a] - 1)
             geo.setStatic(x, y, z, Geometry::Wall);
         }
   }
+  for (int z = 0; z < nzLocal; ++z) // a halo off a walled or open z axis: no cell of the problem
+    if (globalZ(z) < 0 || globalZ(z) >= cells[2])
+      for (int y = 0; y < cells[1]; ++y)
+        for (int x = 0; x < cells[0]; ++x)
+          geo.setStatic(x, y, z, Geometry::Wall);
   geo.buildWallLinks();
 
   std::vector<LatticeSphere> spheres(pk.size());
@@ -133,14 +188,25 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
   // Interior (box) cells and fluid fraction.
   const int lo[3] = {pk.periodic[0] ? 0 : 1, pk.periodic[1] ? 0 : 1, pk.periodic[2] ? 0 : 1};
   const long long boxCells = static_cast<long long>(n[0]) * n[1] * n[2];
+  // The owned local planes that are box planes (this rank's share of lo[2] .. lo[2] + n[2]).
+  std::vector<int> boxPlanes;
+  for (int z = zOwnedLo; z < zOwnedHi; ++z)
+    if (globalZ(z) >= lo[2] && globalZ(z) < lo[2] + n[2])
+      boxPlanes.push_back(z);
   long long fluidCells = 0, solidCells = 0;
-  for (int z = lo[2]; z < lo[2] + n[2]; ++z)
-    for (int y = lo[1]; y < lo[1] + n[1]; ++y)
-      for (int x = lo[0]; x < lo[0] + n[0]; ++x) {
-        const std::int32_t o = geo.owner(solver->geometry().shape().index(x, y, z));
-        fluidCells += (o == Geometry::Fluid);
-        solidCells += (o >= 0);
-      }
+  {
+    double counts[2] = {0.0, 0.0};
+    for (int z : boxPlanes)
+      for (int y = lo[1]; y < lo[1] + n[1]; ++y)
+        for (int x = lo[0]; x < lo[0] + n[0]; ++x) {
+          const std::int32_t o = geo.owner(solver->geometry().shape().index(x, y, z));
+          counts[0] += (o == Geometry::Fluid);
+          counts[1] += (o >= 0);
+        }
+    sumRanks(counts);
+    fluidCells = std::llround(counts[0]);
+    solidCells = std::llround(counts[1]);
+  }
   const double porosity = static_cast<double>(fluidCells) / static_cast<double>(boxCells);
   if (fluidCells == 0)
     throw std::invalid_argument(
@@ -157,7 +223,7 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
   if (open) {
     const double drho = std::min(3.0 * gradTarget * length, 0.02);
     solver->initialise([&](int x, int y, int z) {
-      const int k = axis == 0 ? x : (axis == 1 ? y : z);
+      const int k = axis == 0 ? x : (axis == 1 ? y : globalZ(z));
       return CellState{1.0 + drho * (0.5 - double(k) / double(cells[axis] - 1)), {}};
     });
     solver->setOpenDensities(1.0 + 0.5 * drho, 1.0 - 0.5 * drho);
@@ -175,18 +241,18 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
   // it, so U_s alone never settles. The mass flux rho U_s is steady, and with mu = rho nu Darcy's
   // k = mu U_s / G = nu (rho U_s) / G. Ladd conserves mass: rho = 1 to round-off, no change.
   auto superficial = [&]() {
-    double sum = 0.0, mass = 0.0;
-    long long count = 0;
-    for (int z = lo[2]; z < lo[2] + n[2]; ++z)
+    double v[3] = {0.0, 0.0, 0.0}; // sum of u_axis, mass, count
+    for (int z : boxPlanes)
       for (int y = lo[1]; y < lo[1] + n[1]; ++y)
         for (int x = lo[0]; x < lo[0] + n[0]; ++x)
           if (geo.owner(geo.shape().index(x, y, z)) == Geometry::Fluid) {
             const CellState c = solver->cell(x, y, z);
-            sum += c.velocity[axis];
-            mass += c.density;
-            ++count;
+            v[0] += c.velocity[axis];
+            v[1] += c.density;
+            v[2] += 1.0;
           }
-    return sum / static_cast<double>(boxCells) * (mass / static_cast<double>(count));
+    sumRanks(v);
+    return v[0] / static_cast<double>(boxCells) * (v[1] / v[2]);
   };
   // Flux control (LbmOptions::fluxControl): quasi-steady threshold on the change of U_s per interval.
   constexpr double kQuasiSteady = 1e-4;
@@ -245,21 +311,23 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
     balance = std::abs(total - dpBox * area) / (dpBox * area);
   } else {
     auto planeDensity = [&](int k) {
-      double s = 0.0;
-      int c = 0;
-      for (int v = 0; v < cells[(axis + 2) % 3]; ++v)
-        for (int u = 0; u < cells[(axis + 1) % 3]; ++u) {
+      double sc[2] = {0.0, 0.0}; // this rank's owned cells of the plane: density sum, count
+      for (int v = 0; v < local[(axis + 2) % 3]; ++v)
+        for (int u = 0; u < local[(axis + 1) % 3]; ++u) {
           int p[3];
-          p[axis] = k;
+          p[axis] = axis == 2 ? k - zOff : k;
           p[(axis + 1) % 3] = u;
           p[(axis + 2) % 3] = v;
+          if (p[2] < zOwnedLo || p[2] >= zOwnedHi)
+            continue;
           const std::int32_t o = geo.owner(geo.shape().index(p[0], p[1], p[2]));
           if (o == Geometry::Fluid || o == Geometry::Open) {
-            s += solver->cell(p[0], p[1], p[2]).density;
-            ++c;
+            sc[0] += solver->cell(p[0], p[1], p[2]).density;
+            sc[1] += 1.0;
           }
         }
-      return c ? s / c : 1.0;
+      sumRanks(sc);
+      return sc[1] > 0.0 ? sc[0] / sc[1] : 1.0;
     };
     grad = (planeDensity(1) - planeDensity(n[axis])) / 3.0 / static_cast<double>(n[axis] - 1);
     dpBox = grad * n[axis];
@@ -269,6 +337,11 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
   if (!(grad > 0.0) || !(us > 0.0))
     throw std::runtime_error("lbm permeability: no net flow along the axis (blocked packing?)");
   const double kLu = nu * us / grad;
+  double maxSpeedAndLinks[2] = {solver->maxSpeed(), double(geo.particleLinkCount())};
+  if (comm) {
+    comm->maxAll(std::span<double>(maxSpeedAndLinks, 1));
+    comm->sumOrdered(std::span<double>(maxSpeedAndLinks + 1, 1));
+  }
 
   dem::PermeabilityResult r;
   r.permeability_m2 = units.areaToSi(kLu);
@@ -283,9 +356,11 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
       {"tau", options.tau},           {"magic", options.collision == Collision::Trt ? options.magic : 0.0},
       {"cells_per_diameter", dLu},    {"nx", double(cells[0])},
       {"ny", double(cells[1])},       {"nz", double(cells[2])},
-      {"steps", double(steps)},       {"mach_max", Units::mach(solver->maxSpeed())},
+      {"steps", double(steps)},       {"mach_max", Units::mach(maxSpeedAndLinks[0])},
       {"reynolds", us * dLu / nu},    {"superficial_velocity_lu", us},
-      {"pressure_gradient_lu", grad}, {"particle_links", double(geo.particleLinkCount())}};
+      {"pressure_gradient_lu", grad}, {"particle_links", maxSpeedAndLinks[1]}};
+  if (comm)
+    r.diagnostics.emplace_back("ranks", double(comm->size()));
   if (options.fluxControl)
     r.diagnostics.emplace_back("drive_updates", double(driveUpdates));
   if (options.fields)

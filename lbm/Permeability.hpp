@@ -17,6 +17,7 @@
 namespace lbm {
 
 struct FieldSample; // lbm/FieldSample.hpp
+class Communicator; // lbm/Decomposition.hpp
 
 // Collision operator. TRT (Ginzburg) is the default: with a fixed magic parameter the steady
 // solution, hence the permeability, does not depend on tau. BGK is kept for comparison. Regularised:
@@ -54,6 +55,11 @@ struct LbmOptions {
   // (lbm/FieldSample.hpp; `porebench permeability --fluid lbm --out DIR`). Not a scene key.
   FieldSample* fields = nullptr;
   int fieldStride = 1;
+  // Slab decomposition over ranks (lbm/Decomposition.hpp; `mpirun -np N porebench permeability
+  // --fluid lbm`): the z planes split across the communicator's ranks, the same result on every
+  // rank (equal to one rank's to 1e-12, test LbmMpi.*). nullptr or one rank: the whole lattice
+  // here. Not with `fields`. Not a scene key.
+  const Communicator* comm = nullptr;
 };
 
 // Throws std::invalid_argument naming the option and the allowed range on bad input (including a

@@ -2,6 +2,7 @@
 #include "lbm/Solver.hpp"
 
 #include "dem/Stopwatch.hpp"
+#include "lbm/Halo.hpp"
 #include "lbm/RegularisedCollision.hpp"
 #include "lbm/Storage.hpp"
 #include "lbm/SurfaceBounce.hpp"
@@ -36,13 +37,27 @@ Solver::Solver(const SolverConfig& config)
     : config_(config),
       shape_(GridShape::make(config.nx, config.ny, config.nz,
                              config.precision == Precision::Double ? sizeof(double) : sizeof(float))),
-      geometry_(shape_, config.periodic) {}
+      geometry_(shape_, config.periodic), zEnd_(config.nz) {}
+
+void Solver::setDecomposition(const Communicator* comm, bool periodicZ) {
+  if (comm && config_.mapping != MappingScheme::Full)
+    throw std::invalid_argument("lbm: the slab decomposition needs the Full mapping scheme");
+  if (comm && config_.nz < 4)
+    throw std::invalid_argument("lbm: a slab needs at least 2 planes besides its 2 halos");
+  comm_ = comm;
+  commPeriodic_ = periodicZ;
+  zBegin_ = comm ? 1 : 0;
+  zEnd_ = comm ? config_.nz - 1 : config_.nz;
+}
 
 std::vector<std::pair<std::string, double>> Solver::componentSeconds() const {
-  return {{"mapping", mappingSeconds_},
-          {"bounce_back", bounceSeconds_},
-          {"collide_stream", sweepSeconds_},
-          {"open_boundaries", openSeconds_}};
+  std::vector<std::pair<std::string, double>> s{{"mapping", mappingSeconds_},
+                                                {"bounce_back", bounceSeconds_},
+                                                {"collide_stream", sweepSeconds_},
+                                                {"open_boundaries", openSeconds_}};
+  if (comm_)
+    s.emplace_back("halo_exchange", haloSeconds_);
+  return s;
 }
 
 void Solver::addOpenPlane(const OpenPlane& plane) {
@@ -120,6 +135,12 @@ public:
     torque_.assign(spheres_.size(), dem::Vec3{});
     wallForce_ = {};
     dem::Stopwatch stage(dem::Stopwatch::Clocks::Wall);
+    if (comm_) {
+      if (remapEachStep_)
+        throw std::logic_error("lbm: moving particles are not decomposed into slabs (issue 13)");
+      exchangeHalo();
+      haloSeconds_ += stage.lapSeconds();
+    }
     if (remapEachStep_)
       remap(true);
     mappingSeconds_ += stage.lapSeconds();
@@ -128,6 +149,8 @@ public:
     else
       bounceBack(geometry_.particleLinks(), true);
     bounceBack(geometry_.wallLinks(), false);
+    if (comm_)
+      sumForcesOverRanks();
     bounceSeconds_ += stage.lapSeconds();
     if (forced_) {
       const UniformForce<Real_T> g{Real_T(bodyForce_.x), Real_T(bodyForce_.y), Real_T(bodyForce_.z)};
@@ -148,9 +171,9 @@ public:
   double fluidMass() const override {
     double m = 0.0;
     const auto& own = geometry_.owners();
-    const long long n = static_cast<long long>(shape_.cells);
+    const long long c0 = ownedCellBegin(), n = ownedCellEnd();
 #pragma omp parallel for reduction(+ : m) schedule(static) if (shape_.cells >= parallelCells)
-    for (long long c = 0; c < n; ++c)
+    for (long long c = c0; c < n; ++c)
       if (own[c] == Geometry::Fluid) {
         CSlot p[Q];
         f_.cellSlots(c, p);
@@ -163,9 +186,9 @@ public:
   dem::Vec3 fluidMomentum() const override {
     double jx = 0, jy = 0, jz = 0;
     const auto& own = geometry_.owners();
-    const long long n = static_cast<long long>(shape_.cells);
+    const long long c0 = ownedCellBegin(), n = ownedCellEnd();
 #pragma omp parallel for reduction(+ : jx, jy, jz) schedule(static) if (shape_.cells >= parallelCells)
-    for (long long c = 0; c < n; ++c) {
+    for (long long c = c0; c < n; ++c) {
       if (own[c] != Geometry::Fluid)
         continue;
       const CellState s = stateOf(c);
@@ -179,9 +202,9 @@ public:
   double maxSpeed() const override {
     double m = 0.0;
     const auto& own = geometry_.owners();
-    const long long n = static_cast<long long>(shape_.cells);
+    const long long c0 = ownedCellBegin(), n = ownedCellEnd();
 #pragma omp parallel for reduction(max : m) schedule(static) if (shape_.cells >= parallelCells)
-    for (long long c = 0; c < n; ++c)
+    for (long long c = c0; c < n; ++c)
       if (own[c] == Geometry::Fluid)
         m = std::max(m, dem::norm(stateOf(c).velocity));
     return m;
@@ -189,7 +212,7 @@ public:
 
   void checkHealth(double limit) const override {
     const auto& own = geometry_.owners();
-    for (int z = 0; z < shape_.nz; ++z)
+    for (int z = zBegin_; z < zEnd_; ++z)
       for (int y = 0; y < shape_.ny; ++y)
         for (int x = 0; x < shape_.nx; ++x) {
           const std::size_t c = shape_.index(x, y, z);
@@ -213,6 +236,21 @@ public:
   }
 
 private:
+  long long ownedCellBegin() const {
+    return static_cast<long long>(shape_.index(0, 0, zBegin_));
+  }
+  long long ownedCellEnd() const {
+    return static_cast<long long>(shape_.index(0, 0, zEnd_));
+  }
+
+  // The halo exchange of Decomposition.hpp (lbm/Halo.hpp).
+  void exchangeHalo() {
+    exchangeSlabHalos(f_, shape_, *comm_, commPeriodic_, halo_);
+  }
+  void sumForcesOverRanks() {
+    sumParticleForces(*comm_, force_, torque_, wallForce_);
+  }
+
   // For a divergence message: the particle links of fluid cell c (owner, direction, q) and the
   // owners' lattice speeds, or that the cell has none.
   std::string linksOf(std::size_t c) const {
@@ -433,7 +471,21 @@ private:
   void conserveMassPerParticle(const std::vector<Link>& links, std::vector<double>& acc) {
     const auto& own = geometry_.owners();
     const std::size_t np = spheres_.size();
-    if (np == 0 || links.empty())
+    if (np == 0)
+      return;
+    if (comm_) { // a particle's mass change and link count over every rank's links
+      std::vector<double> sums(2 * np);
+      for (std::size_t p = 0; p < np; ++p) {
+        sums[2 * p] = acc[8 * p + 6];
+        sums[2 * p + 1] = acc[8 * p + 7];
+      }
+      comm_->sumOrdered(sums);
+      for (std::size_t p = 0; p < np; ++p) {
+        acc[8 * p + 6] = sums[2 * p];
+        acc[8 * p + 7] = sums[2 * p + 1];
+      }
+    }
+    if (links.empty())
       return;
     std::vector<double> delta(np, 0.0);
     for (std::size_t p = 0; p < np; ++p) {
@@ -566,6 +618,7 @@ private:
   SweepBuffers<Real_T> buffers_;
   std::vector<double> pendingMass_; // per particle: covered mass not yet refilled (lu)
   std::vector<SphereExchange> exchange_;
+  HaloBuffers halo_;
   double bounceMassShift_ = 0.0; // sum over steps and particles of |sum (b - f_i)| (lu)
 };
 

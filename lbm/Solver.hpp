@@ -39,6 +39,7 @@
 #pragma once
 
 #include "dem/Vec3.hpp"
+#include "lbm/Decomposition.hpp"
 #include "lbm/Mapping.hpp"
 #include "lbm/Permeability.hpp"
 #include "lbm/StreamCollide.hpp"
@@ -123,6 +124,16 @@ public:
 
   virtual void step() = 0;
 
+  // Slab decomposition (lbm/Decomposition.hpp): planes 1 .. nz - 2 of this lattice are this rank's,
+  // planes 0 and nz - 1 its halos. Then step() first exchanges the halos, and the forces, torques and
+  // the wall force of the bounce-back are summed over ranks (in rank order); only the fluid cells of
+  // the owned planes have links (geometry().setZWindow, set by the caller to match). The sums and
+  // checks below (fluidMass, fluidMomentum, maxSpeed, checkHealth) then cover the owned planes only.
+  // Fixed particles and the Full mapping scheme only (moving ones are not decomposed yet). nullptr:
+  // one rank, the plain lattice.
+  void setDecomposition(const Communicator* comm, bool periodicZ);
+  const Communicator* communicator() const { return comm_; }
+
   // Hydrodynamic force and torque on each particle during the last step (lu), and the force
   // on the static walls.
   const std::vector<dem::Vec3>& particleForce() const { return force_; }
@@ -161,7 +172,10 @@ protected:
   std::vector<dem::Vec3> force_, torque_;
   dem::Vec3 wallForce_;
   long long steps_ = 0;
-  double mappingSeconds_ = 0, bounceSeconds_ = 0, sweepSeconds_ = 0, openSeconds_ = 0;
+  double mappingSeconds_ = 0, bounceSeconds_ = 0, sweepSeconds_ = 0, openSeconds_ = 0, haloSeconds_ = 0;
+  const Communicator* comm_ = nullptr;
+  bool commPeriodic_ = false;
+  int zBegin_ = 0, zEnd_ = 0; // the owned planes [zBegin_, zEnd_): all of them on one rank
 };
 
 // The tau range each collision operator accepts (lu): BGK and TRT need tau > 1/2; the upper

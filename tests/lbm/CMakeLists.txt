@@ -18,3 +18,16 @@ gtest_discover_tests(lbm_inplace_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOU
 add_executable(lbm_mapping_incremental_tests lbm_mapping_incremental_test.cpp)
 target_link_libraries(lbm_mapping_incremental_tests PRIVATE porebench_lbm porebench_options GTest::gtest_main)
 gtest_discover_tests(lbm_mapping_incremental_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+# The slab decomposition over MPI (lbm/Decomposition.hpp): 2 ranks against one, under mpirun, only
+# when CMake found MPI (with the flags a root CI container needs). Label mpi: not in the sanitize
+# stage's unit|fuzz set (Open MPI's runtime under ASan is not what it checks).
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_executable(lbm_mpi_tests lbm_mpi_test.cpp)
+  target_link_libraries(lbm_mpi_tests PRIVATE porebench_lbm porebench_options GTest::gtest MPI::MPI_CXX)
+  add_test(NAME LbmMpi.TwoRanksEqualOneRank
+           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+                   $<TARGET_FILE:lbm_mpi_tests>)
+  set_tests_properties(LbmMpi.TwoRanksEqualOneRank PROPERTIES LABELS "mpi" TIMEOUT 300 ENVIRONMENT
+                       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endif()
