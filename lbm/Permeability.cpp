@@ -134,7 +134,7 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
   Geometry& geo = solver->geometry();
   if (comm) {
     geo.setZWindow({zOff, pk.periodic[2] ? cells[2] : 0, zOwnedLo, zOwnedHi});
-    solver->setDecomposition(comm, pk.periodic[2]);
+    solver->setDecomposition(comm, pk.periodic[2], false); // the forces are read once, at the end
   }
   const bool open = !pk.periodic[axis];
   if (open) {
@@ -298,6 +298,7 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
 
   // Pressure gradient (lu) and force balance.
   double grad = 0.0, dpBox = 0.0, balance = 0.0;
+  solver->sumForcesOverRanks();
   dem::Vec3 fSum = solver->wallForce();
   for (const dem::Vec3& f : solver->particleForce())
     fSum += f;

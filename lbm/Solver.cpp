@@ -39,15 +39,21 @@ Solver::Solver(const SolverConfig& config)
                              config.precision == Precision::Double ? sizeof(double) : sizeof(float))),
       geometry_(shape_, config.periodic), zEnd_(config.nz) {}
 
-void Solver::setDecomposition(const Communicator* comm, bool periodicZ) {
+void Solver::setDecomposition(const Communicator* comm, bool periodicZ, bool sumForcesEachStep) {
   if (comm && config_.mapping != MappingScheme::Full)
     throw std::invalid_argument("lbm: the slab decomposition needs the Full mapping scheme");
   if (comm && config_.nz < 4)
     throw std::invalid_argument("lbm: a slab needs at least 2 planes besides its 2 halos");
   comm_ = comm;
   commPeriodic_ = periodicZ;
+  sumForcesEachStep_ = sumForcesEachStep;
   zBegin_ = comm ? 1 : 0;
   zEnd_ = comm ? config_.nz - 1 : config_.nz;
+}
+
+void Solver::sumForcesOverRanks() {
+  if (comm_)
+    sumParticleForces(*comm_, force_, torque_, wallForce_);
 }
 
 std::vector<std::pair<std::string, double>> Solver::componentSeconds() const {
@@ -149,7 +155,7 @@ public:
     else
       bounceBack(geometry_.particleLinks(), true);
     bounceBack(geometry_.wallLinks(), false);
-    if (comm_)
+    if (comm_ && sumForcesEachStep_)
       sumForcesOverRanks();
     bounceSeconds_ += stage.lapSeconds();
     if (forced_) {
@@ -246,9 +252,6 @@ private:
   // The halo exchange of Decomposition.hpp (lbm/Halo.hpp).
   void exchangeHalo() {
     exchangeSlabHalos(f_, shape_, *comm_, commPeriodic_, halo_);
-  }
-  void sumForcesOverRanks() {
-    sumParticleForces(*comm_, force_, torque_, wallForce_);
   }
 
   // For a divergence message: the particle links of fluid cell c (owner, direction, q) and the

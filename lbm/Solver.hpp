@@ -130,8 +130,10 @@ public:
   // the owned planes have links (geometry().setZWindow, set by the caller to match). The sums and
   // checks below (fluidMass, fluidMomentum, maxSpeed, checkHealth) then cover the owned planes only.
   // Fixed particles and the Full mapping scheme only (moving ones are not decomposed yet). nullptr:
-  // one rank, the plain lattice.
-  void setDecomposition(const Communicator* comm, bool periodicZ);
+  // one rank, the plain lattice. sumForcesEachStep false: the forces stay this rank's share until
+  // sumForcesOverRanks() (one collective less per step, for a caller that reads them once).
+  void setDecomposition(const Communicator* comm, bool periodicZ, bool sumForcesEachStep = true);
+  void sumForcesOverRanks();
   const Communicator* communicator() const { return comm_; }
 
   // Hydrodynamic force and torque on each particle during the last step (lu), and the force
@@ -175,6 +177,7 @@ protected:
   double mappingSeconds_ = 0, bounceSeconds_ = 0, sweepSeconds_ = 0, openSeconds_ = 0, haloSeconds_ = 0;
   const Communicator* comm_ = nullptr;
   bool commPeriodic_ = false;
+  bool sumForcesEachStep_ = true;
   int zBegin_ = 0, zEnd_ = 0; // the owned planes [zBegin_, zEnd_): all of them on one rank
 };
 

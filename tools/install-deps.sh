@@ -4,6 +4,9 @@ set -euo pipefail
 packages=(cmake ninja-build g++ git libeigen3-dev libcgal-dev libsuitesparse-dev libhdf5-dev libgtest-dev
           libbenchmark-dev libtoml11-dev libcli11-dev libfmt-dev nlohmann-json3-dev python3 python3-matplotlib python3-h5py
           python3-numpy python3-markdown clang-format
+          # Open MPI: the LBM slab decomposition and its ctest LbmMpi.TwoRanksEqualOneRank (mpirun -np 2);
+          # optional, the build works without it (CMake option POREBENCH_MPI, lbm/Decomposition.hpp)
+          libopenmpi-dev openmpi-bin
           chromium # headless, for the report's browser test (tests/harness/browser_test.py): 63 s to install
           # OpenBLAS, serial build: becomes libblas.so.3/liblapack.so.3 through Debian's alternatives.
           # Supernodal CHOLMOD (the pore-network pressure solve) is BLAS-bound; against the reference
