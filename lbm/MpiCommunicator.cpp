@@ -2,6 +2,7 @@
 // found MPI (POREBENCH_HAVE_MPI); otherwise mpiWorld() is nullptr and every run is one rank.
 #include "lbm/Decomposition.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -10,6 +11,16 @@
 #endif
 
 namespace lbm {
+
+namespace {
+
+// Started by mpirun (Open MPI, or a PMI-based launcher): only then is MPI initialised, so a plain
+// `porebench` never loads the MPI runtime's start-up.
+bool launchedByMpirun() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+}
+
+} // namespace
 
 #ifdef POREBENCH_HAVE_MPI
 
@@ -60,12 +71,6 @@ private:
   int rank_ = 0, size_ = 1;
 };
 
-// Started by mpirun (Open MPI, or a PMI-based launcher): only then is MPI initialised, so a plain
-// `porebench` never loads the MPI runtime's start-up.
-bool launchedByMpirun() {
-  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
-}
-
 } // namespace
 
 const Communicator* mpiWorld() {
@@ -96,6 +101,14 @@ bool mpiAvailable() {
 #else
 
 const Communicator* mpiWorld() {
+  static const bool warned = [] {
+    if (launchedByMpirun())
+      std::fprintf(stderr,
+                   "warning: porebench was built without MPI (CMake found none, or POREBENCH_MPI=OFF): "
+                   "every rank runs the whole lattice\n");
+    return true;
+  }();
+  (void)warned;
   return nullptr;
 }
 bool mpiAvailable() {
