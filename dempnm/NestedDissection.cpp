@@ -15,7 +15,7 @@ struct Graph {
 class Dissector {
 public:
   Dissector(const std::vector<std::array<double, 3>>& pos, const Graph& g, int leafSize)
-      : pos_(pos), g_(g), leaf_(std::max(leafSize, 1)), label_(pos.size(), -1) {}
+      : pos_(pos), g_(g), leaf_(std::max(leafSize, 1)), label_(pos.size(), -1), local_(pos.size(), -1) {}
 
   // Appends `set` to out_ in nested-dissection order. Labels are fresh per split, so vertices
   // outside `set` (ordered already or elsewhere in the tree) never match a half's label.
@@ -50,8 +50,11 @@ public:
     std::vector<int> a, b, sep;
   };
 
-  // Halves of `set` at the median along `axis`; the separator is the smaller of the two halves'
-  // boundaries (vertices with a neighbour in the other half), removed from its half.
+  // Halves of `set` at the median along `axis`. The edges across the cut form a bipartite graph
+  // between the two halves' boundaries; the separator is a minimum vertex cover of it (Koenig's
+  // theorem: from a maximum matching; Pothen & Fan 1990, ACM TOMS 16:303, the wide-to-narrow
+  // separator step of multilevel orderings), never larger than the smaller boundary, which was the
+  // separator before (8 000 walled: docs/pnm.md, 'Speed, third session').
   Split split(std::vector<int> set, int axis) {
     const auto mid = set.begin() + static_cast<long>(set.size() / 2);
     std::nth_element(set.begin(), mid, set.end(),
@@ -68,14 +71,89 @@ public:
         boundary = label_[g_.adj[k]] == other;
       (own == idA ? (boundary ? sepA : s.a) : (boundary ? sepB : s.b)).push_back(v);
     }
-    if (sepB.size() < sepA.size()) {
-      s.a.insert(s.a.end(), sepA.begin(), sepA.end());
-      s.sep = std::move(sepB);
-    } else {
-      s.b.insert(s.b.end(), sepB.begin(), sepB.end());
-      s.sep = std::move(sepA);
-    }
+    const std::vector<char> inCover = minimumCover(sepA, sepB, idB);
+    for (std::size_t k = 0; k < sepA.size(); ++k)
+      (inCover[k] ? s.sep : s.a).push_back(sepA[k]);
+    for (std::size_t k = 0; k < sepB.size(); ++k)
+      (inCover[sepA.size() + k] ? s.sep : s.b).push_back(sepB[k]);
     return s;
+  }
+
+  // Minimum vertex cover of the cut edges (left = sepA, right = sepB, labelled idB): a maximum
+  // matching by augmenting paths (greedy start), then Koenig's construction: Z = the vertices
+  // reached from unmatched left vertices by alternating paths; cover = (left \ Z) + (right in Z).
+  // Returns one flag per vertex, left first.
+  std::vector<char> minimumCover(const std::vector<int>& left, const std::vector<int>& right, int idB) {
+    const int nl = static_cast<int>(left.size()), nr = static_cast<int>(right.size());
+    for (int k = 0; k < nr; ++k)
+      local_[right[k]] = k;
+    std::vector<int> start(nl + 1, 0), adj;
+    for (int k = 0; k < nl; ++k) {
+      const int v = left[k];
+      for (int e = g_.start[v]; e < g_.start[v + 1]; ++e)
+        if (label_[g_.adj[e]] == idB)
+          adj.push_back(local_[g_.adj[e]]);
+      start[k + 1] = static_cast<int>(adj.size());
+    }
+    std::vector<int> matchL(nl, -1), matchR(nr, -1), seen(nr, -1);
+    for (int k = 0; k < nl; ++k)
+      for (int e = start[k]; e < start[k + 1]; ++e)
+        if (matchR[adj[e]] < 0) {
+          matchL[k] = adj[e];
+          matchR[adj[e]] = k;
+          break;
+        }
+    // Iterative depth-first search for an augmenting path from each unmatched left vertex.
+    std::vector<std::pair<int, int>> stack; // (left vertex, next edge)
+    for (int root = 0; root < nl; ++root) {
+      if (matchL[root] >= 0)
+        continue;
+      stack.assign(1, {root, start[root]});
+      while (!stack.empty()) {
+        auto& [l, e] = stack.back();
+        if (e == start[l + 1]) {
+          stack.pop_back();
+          continue;
+        }
+        const int r = adj[e++];
+        if (seen[r] == root)
+          continue;
+        seen[r] = root;
+        if (matchR[r] < 0) {
+          // Augment: level i of the stack reached level i + 1 through the edge before its cursor.
+          for (const auto& [lv, next] : stack) {
+            matchL[lv] = adj[next - 1];
+            matchR[adj[next - 1]] = lv;
+          }
+          break;
+        }
+        stack.push_back({matchR[r], start[matchR[r]]});
+      }
+    }
+    std::vector<char> zl(nl, 0), zr(nr, 0), cover(nl + nr, 0);
+    std::vector<int> queue;
+    for (int k = 0; k < nl; ++k)
+      if (matchL[k] < 0) {
+        zl[k] = 1;
+        queue.push_back(k);
+      }
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      for (int e = start[queue[q]]; e < start[queue[q] + 1]; ++e) {
+        const int r = adj[e];
+        if (zr[r])
+          continue;
+        zr[r] = 1;
+        const int l = matchR[r];
+        if (l >= 0 && !zl[l]) {
+          zl[l] = 1;
+          queue.push_back(l);
+        }
+      }
+    for (int k = 0; k < nl; ++k)
+      cover[k] = !zl[k];
+    for (int k = 0; k < nr; ++k)
+      cover[nl + k] = zr[k];
+    return cover;
   }
 
   std::vector<int> take() { return std::move(out_); }
@@ -85,6 +163,7 @@ private:
   const Graph& g_;
   int leaf_;
   std::vector<int> label_;
+  std::vector<int> local_; // index of a right-boundary vertex in minimumCover
   int next_ = 1;
   std::vector<int> out_;
 };

@@ -8,8 +8,9 @@
 // separators as small as METIS's multilevel ones at a fraction of the cost (O(N log N)).
 //
 // Recursion on a vertex set S: split S at the median coordinate of its longest extent; the
-// separator is a half's boundary (vertices with a neighbour in the other half), the smaller of
-// the two; order half A, half B, then the separator. Sets of at
+// separator is a minimum vertex cover of the edges across the cut (from a maximum matching of the
+// two halves' boundaries, Koenig's theorem), at most the smaller boundary; order half A, half B,
+// then the separator. Sets of at
 // most `leafSize` vertices keep their input order. Works for periodic graphs too: the adjacency,
 // not the geometry, decides what is on the boundary, so wrapped edges are cut correctly.
 #pragma once
