@@ -3,7 +3,10 @@
 # shapeFactor, in thompson_fogler and thompson_fogler_series alike) against the converged lattice
 # Boltzmann permeability (issue 11, item 4), on a calibration set, and judges it on held-out packings.
 # Packings: random periodic boxes of N spheres (radii +-20 %, bench/porebench_packing) at eps
-# 0.38 / 0.43 / 0.48, seeds 1-4; seeds 1 and 2 calibrate, seeds 3 and 4 are held out.
+# 0.38 / 0.43 / 0.48, seeds 1-4; seeds 1 and 2 calibrate, seeds 3 and 4 are held out. The
+# generator leaves overlaps up to ~2 % of a radius in these small boxes: --overlap-tolerance 0.05
+# (the same spheres go to both methods). Runs seed-major (1, 3, 2, 4), so a partial run covers
+# every porosity in both sets; the fit uses the packings whose four results are all there.
 # LBM: `porebench permeability --fluid lbm` (TRT, Bouzidi) at 16 and 24 cells/d, one thread,
 # Richardson-extrapolated with order 2: k_inf = k24 + (k24 - k16) / ((24/16)^2 - 1); the
 # convergence error stated is |k_inf - k24| / k_inf. PNM: default options, C_s = 1.
@@ -11,7 +14,7 @@
 # C_s = geometric mean over the calibration set of k_pnm(C_s = 1) / k_inf (the least-squares fit of
 # log k). Writes OUT/rows.csv (one row per packing) and prints the fit and the held-out errors.
 #   tools/calibrate-shape-factor.sh [BUILD_DIR=build/release] [OUT_DIR=calibrate-shape] [N=30]
-# Set SKIP_LBM=1 to reuse the LBM JSON already in OUT_DIR.
+# A result already in OUT_DIR is not recomputed (delete it to rerun).
 set -euo pipefail
 build=${1:-build/release}
 out=${2:-calibrate-shape}
@@ -19,29 +22,31 @@ n=${3:-30}
 mkdir -p "$out"
 export OMP_NUM_THREADS=1
 names=""
-for eps in 0.38 0.43 0.48; do
-  for seed in 1 2 3 4; do
+for seed in 1 3 2 4; do
+  for eps in 0.38 0.43 0.48; do
     name="random${n}_eps${eps}_seed${seed}"
     line=$("$build/bench/porebench_packing" random "$n" "$eps" "$seed" periodic "$out/$name.csv")
     box=$(echo "$line" | sed -E 's/.* box ([^ ]+) .*/\1/')
     run() {
       "$build/harness/porebench" permeability --packing "$out/$name.csv" --box "$box" --periodic x,y,z \
-        --axis z --threads 1 "$@" > /dev/null
+        --axis z --threads 1 --overlap-tolerance 0.05 "$@" > /dev/null
     }
-    if [ "${SKIP_LBM:-0}" != 1 ]; then
-      for res in 16 24; do
-        run --fluid lbm --resolution "$res" --json "$out/${name}_lbm$res.json"
-      done
-    fi
+    for res in 16 24; do
+      [ -f "$out/${name}_lbm$res.json" ] || run --fluid lbm --resolution "$res" --json "$out/${name}_lbm$res.json" ||
+        echo "$name: LBM at $res cells/d failed" >&2
+    done
     for law in thompson_fogler thompson_fogler_series; do
-      run --fluid pnm --conductance "$law" --json "$out/${name}_$law.json"
+      [ -f "$out/${name}_$law.json" ] || run --fluid pnm --conductance "$law" --json "$out/${name}_$law.json" ||
+        echo "$name: PNM $law failed" >&2
     done
     names="$names $name:$eps:$seed"
   done
 done
 python3 - "$out" $names <<'PY'
-import json, math, sys
-out, rows = sys.argv[1], [r.split(":") for r in sys.argv[2:]]
+import json, math, os, sys
+out = sys.argv[1]
+done = lambda n: all(os.path.exists("%s/%s_%s.json" % (out, n, t)) for t in ("lbm16", "lbm24", "thompson_fogler", "thompson_fogler_series"))
+rows = [r.split(":") for r in sys.argv[2:] if done(r.split(":")[0])]
 k = lambda name, tag: json.load(open("%s/%s_%s.json" % (out, name, tag)))["k_over_d2"]
 laws = ("thompson_fogler", "thompson_fogler_series")
 table = []
