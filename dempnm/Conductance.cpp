@@ -61,12 +61,12 @@ double constriction(const ThroatGeometry& w, const ThroatLaw&, double voidA, dou
 
 const std::vector<ConductanceLaw>& conductanceLaws() {
   static const std::vector<ConductanceLaw> laws{
-      {"thompson_fogler", &thompsonFogler, false,
+      {"thompson_fogler", &thompsonFogler, false, false,
        "paper Eq. 5; Thompson & Fogler 1997, AIChE J. 43:1377 (D* area-equivalent, shape factor C_s)"},
-      {"thompson_fogler_series", &thompsonFoglerSeries, false,
+      {"thompson_fogler_series", &thompsonFoglerSeries, false, false,
        "Thompson & Fogler 1997 Poiseuille form integrated along the throat's two halves in series "
        "(lubrication; Valvatne & Blunt 2004, Water Resour. Res. 40:W07406, pore-throat-pore in series)"},
-      {"chareyre_hydraulic_radius", &chareyreHydraulicRadius, true,
+      {"chareyre_hydraulic_radius", &chareyreHydraulicRadius, true, true,
        "Chareyre, Cortis, Catalano, Barthelemy 2012, Transp. Porous Media 94:595"},
   };
   return laws;

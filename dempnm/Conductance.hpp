@@ -70,7 +70,8 @@ using ConductanceFunction = ThroatLaw (*)(const ThroatGeometry& throat, const La
 struct ConductanceLaw {
   const char* name;
   ConductanceFunction function;
-  bool clampToMedian; // the YADE safeguard (chareyre_hydraulic_radius only)
+  bool clampToMedian;       // the YADE safeguard (chareyre_hydraulic_radius only)
+  bool usesHydraulicRadius; // reads ThroatGeometry::hydraulicRadius (computed only then)
   const char* citation;
 };
 

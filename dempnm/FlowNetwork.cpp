@@ -69,7 +69,7 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   const double meanR = std::accumulate(problem.packing.radius.begin(), problem.packing.radius.end(), 0.0) /
                        static_cast<double>(problem.packing.size());
   geom_ = computeGeometry(tess_, problem.packing.box, meanR, options.minThroatLengthFactor,
-                          options.walls == "slip");
+                          options.walls == "slip", law_->usesHydraulicRadius);
   solidVolume_ = solidVolume(problem.packing, tess_);
   addSeconds("geometry", stopwatch);
   stopwatch.restart();
@@ -282,7 +282,7 @@ void FlowNetwork::updatePositions(std::span<const dem::Vec3> centres) {
       s.position += centres[s.particle] - problem_.packing.centre[s.particle];
   problem_.packing.centre.assign(centres.begin(), centres.end());
   geom_ = computeGeometry(tess_, problem_.packing.box, geom_.meanRadius, options_.minThroatLengthFactor,
-                          options_.walls == "slip");
+                          options_.walls == "slip", law_->usesHydraulicRadius);
   solidVolume_ = solidVolume(problem_.packing, tess_);
   updateWindowGeometry(merged_, geom_, problem_.packing.box,
                        options_.minThroatLengthFactor * geom_.meanRadius);

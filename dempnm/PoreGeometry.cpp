@@ -37,7 +37,7 @@ Vec3 periodShift(const std::array<int, 3>& shift, const Vec3& size) {
 } // namespace
 
 NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, double meanRadius,
-                                double minThroatLengthFactor, bool slipWalls) {
+                                double minThroatLengthFactor, bool slipWalls, bool hydraulicRadius) {
   NetworkGeometry g;
   g.meanRadius = meanRadius;
   const Vec3 size = box.size();
@@ -201,6 +201,8 @@ NetworkGeometry computeGeometry(const Tessellation& t, const dem::Box& box, doub
     tg.length = std::max(norm(c1 - c0), minLength);
 
     // Chareyre's hydraulic radius: the two pyramids (centre, facet).
+    if (!hydraulicRadius)
+      continue;
     double vVoid = 0.0, sSolid = 0.0;
     for (const Vec3& c : {c0, c1}) {
       const std::array<Vec3, 4> pyr{c, x[0], x[1], x[2]};

@@ -73,9 +73,12 @@ struct NetworkGeometry {
 // (slipBoundary, Chareyre et al. 2012): with slip walls a wall's face is not solid surface of R_h,
 // and R_h of a facet with one (two) box-face spheres is multiplied by 2^-1/4 (4^-1/4), YADE's
 // symmetry factors (FlowBoundingSphere.ipp, computeHydraulicRadius). No-slip counts the wall face
-// as solid surface and applies no factor.
+// as solid surface and applies no factor. hydraulicRadius: compute R_h and its pyramids (two
+// clipped pyramids and six solid angles per facet, ~40 % of the geometry's CPU at 8 000 spheres);
+// without it they stay 0, for laws that do not read them (ConductanceLaw::usesHydraulicRadius).
 NetworkGeometry computeGeometry(const Tessellation& tess, const dem::Box& box, double meanRadius,
-                                double minThroatLengthFactor, bool slipWalls = false);
+                                double minThroatLengthFactor, bool slipWalls = false,
+                                bool hydraulicRadius = true);
 
 // Solid volume of the packing inside the box: spheres less their caps beyond wall faces, less the
 // lens of each overlapping pair joined by a tessellation edge (exact for pairwise overlaps).

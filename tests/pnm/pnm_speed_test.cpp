@@ -1,6 +1,7 @@
 // Speed changes of the pore network (issue 11, item 5) leave its results unchanged: the factor
 // CHOLMOD computes serially at one thread is the multi-thread one bit for bit, and a rebuild's
-// permeability, pressures and forces do not depend on the thread count.
+// permeability, pressures and forces do not depend on the thread count; the hydraulic radius is
+// computed only for a law that reads it, and leaving it out changes no other geometry.
 #include "dempnm/FlowNetwork.hpp"
 #include "tests/pnm/PnmTestPackings.hpp"
 
@@ -80,6 +81,39 @@ TEST(PnmSpeed, OneThreadFactorIsTheMultiThreadFactorBitForBit) {
                   ? 1
                   : 0;
   EXPECT_EQ(differ, 0u) << "particles whose force depends on the thread count";
+}
+
+// thompson_fogler does not read R_h, so the network skips its pyramids (third session): every other
+// facet and pore quantity is the same bit for bit, and chareyre_hydraulic_radius still gets R_h.
+TEST(PnmSpeed, HydraulicRadiusOnlyWhenTheLawReadsIt) {
+  const dem::PermeabilityProblem p = walledBed();
+  dempnm::PnmOptions chareyre;
+  chareyre.conductance = "chareyre_hydraulic_radius";
+  const dempnm::FlowNetwork tf(p, dempnm::PnmOptions{}), ch(p, chareyre);
+  const auto& a = tf.geometry().throats;
+  const auto& b = ch.geometry().throats;
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t differ = 0, withRadius = 0, withoutRadius = 0;
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    differ += a[t].fluidArea != b[t].fluidArea || a[t].totalArea != b[t].totalArea ||
+                      a[t].length != b[t].length || a[t].wettedPerimeter != b[t].wettedPerimeter ||
+                      a[t].sectorAngle != b[t].sectorAngle || a[t].solidShare != b[t].solidShare ||
+                      a[t].perimeterShare != b[t].perimeterShare
+                  ? 1
+                  : 0;
+    withoutRadius += a[t].hydraulicRadius != 0.0 || a[t].pyramidVoid != 0.0 ? 1 : 0;
+    withRadius += b[t].hydraulicRadius > 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(withoutRadius, 0u) << "R_h computed for thompson_fogler";
+  EXPECT_GT(withRadius, a.size() / 2) << "chareyre_hydraulic_radius lost its R_h";
+  const auto& pa = tf.geometry().pores;
+  const auto& pb = ch.geometry().pores;
+  ASSERT_EQ(pa.size(), pb.size());
+  differ = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    differ += pa[i].volume != pb[i].volume || pa[i].voidVolume != pb[i].voidVolume ? 1 : 0;
+  EXPECT_EQ(differ, 0u);
 }
 
 } // namespace
