@@ -14,7 +14,8 @@
 # C_s = geometric mean over the calibration set of k_pnm(C_s = 1) / k_inf (the least-squares fit of
 # log k). Writes OUT/rows.csv (one row per packing) and prints the fit and the held-out errors.
 #   tools/calibrate-shape-factor.sh [BUILD_DIR=build/release] [OUT_DIR=calibrate-shape] [N=30]
-# A result already in OUT_DIR is not recomputed (delete it to rerun).
+# A result already in OUT_DIR is not recomputed (delete it to rerun); FIT_ONLY=1 runs nothing and
+# fits what is there.
 set -euo pipefail
 build=${1:-build/release}
 out=${2:-calibrate-shape}
@@ -25,12 +26,14 @@ names=""
 for seed in 1 3 2 4; do
   for eps in 0.38 0.43 0.48; do
     name="random${n}_eps${eps}_seed${seed}"
-    line=$("$build/bench/porebench_packing" random "$n" "$eps" "$seed" periodic "$out/$name.csv")
+    line=$("$build/bench/porebench_packing" random "$n" "$eps" "$seed" periodic "$out/$name.csv.new")
+    mv "$out/$name.csv.new" "$out/$name.csv"
     box=$(echo "$line" | sed -E 's/.* box ([^ ]+) .*/\1/')
     run() {
       "$build/harness/porebench" permeability --packing "$out/$name.csv" --box "$box" --periodic x,y,z \
         --axis z --threads 1 --overlap-tolerance 0.05 "$@" > /dev/null
     }
+    [ "${FIT_ONLY:-0}" = 1 ] && { names="$names $name:$eps:$seed"; continue; }
     for res in 16 24; do
       [ -f "$out/${name}_lbm$res.json" ] || run --fluid lbm --resolution "$res" --json "$out/${name}_lbm$res.json" ||
         echo "$name: LBM at $res cells/d failed" >&2

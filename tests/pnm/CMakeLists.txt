@@ -6,6 +6,7 @@ target_link_libraries(pnm_test PRIVATE porebench_pnm porebench_dem GTest::gtest_
 gtest_discover_tests(pnm_test TEST_FILTER "Pnm*:-PnmValidation*" PROPERTIES LABELS unit)
 add_executable(pnm_validation_test pnm_validation_test.cpp)
 target_include_directories(pnm_validation_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(pnm_validation_test PRIVATE POREBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(pnm_validation_test PRIVATE porebench_pnm porebench_dem GTest::gtest_main porebench_options)
 gtest_discover_tests(pnm_validation_test PROPERTIES LABELS validation)
 # Coupled pore network (dempnm/PnmFluidModel, comparison engineer): velocity term invariances.

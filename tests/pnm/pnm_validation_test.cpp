@@ -16,9 +16,11 @@
 //    and 1.59 when written; reported in docs/pnm.md, not hidden): for it the test asserts the
 //    measured bias (k/k_KC rising with eps, within a factor 2), which is what the comparison of the
 //    two laws relies on.
+#include "dem/PackingIo.hpp"
 #include "dempnm/Permeability.hpp"
 #include "reference/beetstra/beetstra.hpp"
 #include "reference/kozeny_carman/kozeny_carman.hpp"
+#include "reference/lbm_shape_factor/lbm_shape_factor.hpp"
 #include "reference/zick_homsy/zick_homsy.hpp"
 #include "tests/pnm/PnmTestPackings.hpp"
 
@@ -240,6 +242,69 @@ TEST(PnmValidation, InertialFactorCalibrationRowReproduces) {
   const double ci = (bvk - f0) / (f1 - f0);
   std::printf("eps 0.45 seed 11, Re_p 100, series: F_0 %.3f F_1 %.3f BVK %.3f C_I %.4f\n", f0, f1, bvk, ci);
   EXPECT_NEAR(ci / 0.561, 1.0, 0.01);
+}
+
+// The throat shape factor C_s fitted against the converged LBM (reference/lbm_shape_factor: 30-sphere
+// periodic packings at eps 0.38-0.48, LBM at 16 and 24 cells/d extrapolated). k_pnm ~ 1 / C_s
+// exactly, so C_s = the geometric mean of k_pnm(C_s = 1) / k_LBM over the calibration rows; the test
+// recomputes it from the stored packings (so the stored constants cannot go stale, to 1e-3) and
+// reports the held-out rows before and after. Then the held-out check of issue 11's target 3:
+// simple-cubic arrays (never in the calibration) against Zick & Homsy with the fitted C_s, within
+// the issue's 20 % for thompson_fogler (K ~ C_s; measured +8.3 / -13.9 / -14.8 % at phi 0.216 /
+// 0.343 / 0.45); the series law is printed (it misses: -25 / -35 % at the two denser arrays).
+TEST(PnmValidation, ShapeFactorFittedOnTheLbmCalibrationSet) {
+  namespace ref = reference::lbm_shape_factor;
+  struct Law {
+    const char* name;
+    double stored;
+  };
+  for (const Law law : {Law{"thompson_fogler", ref::kShapeFactorThompsonFogler},
+                        Law{"thompson_fogler_series", ref::kShapeFactorThompsonFoglerSeries}}) {
+    double logSum = 0.0;
+    int nCal = 0;
+    std::vector<double> heldOut;
+    for (const auto& f : ref::figures) {
+      const dem::Box box{{0, 0, 0}, {f.side, f.side, f.side}};
+      dem::PermeabilityProblem p;
+      p.packing = dem::readPackingCsv(std::string(POREBENCH_SOURCE_DIR) +
+                                          "/reference/lbm_shape_factor/packings/" + f.packing,
+                                      box, {true, true, true});
+      p.axis = 2;
+      p.viscosity = 1e-3;
+      dempnm::PnmOptions o;
+      o.conductance = law.name;
+      const double ratio = dempnm::computePermeability(p, o).permeability_m2 / ref::extrapolated(f);
+      if (f.calibration) {
+        logSum += std::log(ratio);
+        ++nCal;
+      } else {
+        heldOut.push_back(ratio);
+      }
+    }
+    ASSERT_GT(nCal, 0);
+    ASSERT_FALSE(heldOut.empty());
+    const double cs = std::exp(logSum / nCal);
+    double before = 0.0, after = 0.0;
+    for (double r : heldOut) {
+      before += std::abs(r - 1.0) / static_cast<double>(heldOut.size());
+      after += std::abs(r / cs - 1.0) / static_cast<double>(heldOut.size());
+    }
+    std::printf("%s: C_s = %.4f (stored %.4f) from %d calibration rows; held-out mean |k/k_LBM - 1| "
+                "%.1f %% at C_s = 1, %.1f %% at the fitted C_s\n",
+                law.name, cs, law.stored, nCal, 100.0 * before, 100.0 * after);
+    EXPECT_NEAR(cs / law.stored, 1.0, 1e-3) << law.name << ": rerun tools/calibrate-shape-factor.sh";
+  }
+  const auto& t = reference::zick_homsy::kSimpleCubic;
+  for (double phi : {0.216, 0.343, 0.45}) {
+    const auto* row =
+        std::find_if(t.begin(), t.end(), [&](const auto& r) { return std::abs(r.phi - phi) < 1e-3; });
+    ASSERT_NE(row, t.end()) << phi;
+    const double tf = scRatio(phi, row->k, "thompson_fogler", "coincident") * ref::kShapeFactorThompsonFogler;
+    const double series =
+        scRatio(phi, row->k, "thompson_fogler_series", "coincident") * ref::kShapeFactorThompsonFoglerSeries;
+    std::printf("SC phi=%.3f with the fitted C_s: TF K/K_ZH %.4f, series %.4f\n", phi, tf, series);
+    EXPECT_LT(std::abs(tf - 1.0), 0.20) << "phi " << phi;
+  }
 }
 
 } // namespace
