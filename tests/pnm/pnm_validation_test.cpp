@@ -250,8 +250,8 @@ TEST(PnmValidation, InertialFactorCalibrationRowReproduces) {
 // recomputes it from the stored packings (so the stored constants cannot go stale, to 1e-3) and
 // reports the held-out rows before and after. Then the held-out check of issue 11's target 3:
 // simple-cubic arrays (never in the calibration) against Zick & Homsy with the fitted C_s, within
-// the issue's 20 % for thompson_fogler (K ~ C_s; measured +8.3 / -13.9 / -14.8 % at phi 0.216 /
-// 0.343 / 0.45); the series law is printed (it misses: -25 / -35 % at the two denser arrays).
+// the issue's 20 % for thompson_fogler (K ~ C_s; measured +5.8 / -15.9 / -16.9 % at phi 0.216 /
+// 0.343 / 0.45); the series law is printed (it misses: -27 / -38 % at the two denser arrays).
 TEST(PnmValidation, ShapeFactorFittedOnTheLbmCalibrationSet) {
   namespace ref = reference::lbm_shape_factor;
   struct Law {
