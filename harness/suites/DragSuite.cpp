@@ -19,9 +19,11 @@
 // Sample runs:
 //   build/release/harness/porebench suite drag --quick --out out/drag-quick   (about a minute)
 //   build/release/harness/porebench suite drag --out out/drag   (hours on 2 cores; docs/suites.md)
-#include "dem/PackingGenerator.hpp"
+#include "dempnm/Permeability.hpp"
 #include "harness/Drag.hpp"
 #include "harness/Plot.hpp"
+#include "harness/comparison/FixedBed.hpp"
+#include "harness/suites/BedCalibrated.hpp"
 #include "harness/suites/EnvKnobs.hpp"
 #include "harness/suites/Headlines.hpp"
 #include "harness/suites/Suites.hpp"
@@ -69,14 +71,19 @@ DragPlan dragPlan(bool quick) {
   return p;
 }
 
-constexpr double kRadius = 0.5e-3; // m: d = 1 mm
 constexpr double kViscosity = 1.8e-5, kDensity = 1.2;
 
-dem::Packing makeArray(double phi, int spheres, int seed) {
-  const double side = std::cbrt(spheres * 4.0 / 3.0 * M_PI * kRadius * kRadius * kRadius / phi);
-  const dem::Box box{{0, 0, 0}, {side, side, side}};
-  return dem::randomPacking(box, {true, true, true}, 1.0 - phi, kRadius, 0.0,
-                            static_cast<std::uint64_t>(1000 + seed));
+// The PNM laws of the drag suite: the default (thompson_fogler, paper_eq5 inertial term, C_I = 1)
+// and the calibrated series law of issue 11 (harness/suites/BedCalibrated.hpp), as "pnm-series".
+void setPnmLaw(std::any& options, const std::string& method) {
+  if (method != "pnm-series")
+    return;
+  auto& o = std::any_cast<dempnm::PnmOptions&>(options);
+  for (const bed::CalibratedLaw& l : bed::calibratedLaws())
+    if (l.viscous == "thompson_fogler_series") {
+      o.conductance = l.viscous;
+      o.inertialFactor = l.inertialFactor;
+    }
 }
 
 struct Point {
@@ -98,14 +105,16 @@ public:
     out.suite = name();
     std::vector<Point> points;
     std::vector<std::string> methods;
-    if (plan.pnm)
+    if (plan.pnm) {
       methods.push_back("pnm");
+      methods.push_back("pnm-series");
+    }
     for (double n : plan.resolutions)
       methods.push_back(fmt::format("lbm-{:g}", n));
     for (double phi : plan.solidFractions)
       for (int seed = 0; seed < plan.seeds; ++seed) {
         dem::PermeabilityProblem problem;
-        problem.packing = makeArray(phi, plan.spheres, seed);
+        problem.packing = comparison::dragArray(phi, plan.spheres, seed);
         problem.axis = 2;
         problem.viscosity = kViscosity;
         problem.density = kDensity;
@@ -140,6 +149,7 @@ private:
       const FluidModelRow& row = fluidModel(c.method);
       std::any options = row.permeabilityDefaults();
       std::vector<std::string> keys;
+      setPnmLaw(options, method);
       if (lbm) {
         auto& o = std::any_cast<lbm::LbmOptions&>(options);
         o.resolution = resolution;

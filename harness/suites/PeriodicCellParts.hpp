@@ -14,6 +14,7 @@
 #include "harness/comparison/CellMethods.hpp"
 #include "harness/comparison/CellStatistics.hpp"
 #include "harness/comparison/CoupledRun.hpp"
+#include "harness/comparison/FixedBed.hpp"
 #include "harness/models/FluidModels.hpp"
 #include "harness/suites/CaseFiles.hpp"
 #include "harness/suites/EnvKnobs.hpp"
@@ -320,6 +321,9 @@ void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, co
 void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                       const dem::Scene& scene, const std::optional<RunResult>& periodicPnm,
                       const std::optional<RunResult>& lbm, SuiteResult& out, std::ostringstream& md);
+// Part `fixed_bed` (PeriodicCellFixedBed.cpp): the PNM's drag on the drag suite's fixed arrays
+// against the stored converged LBM drag and BVK, per Re and phi (issue 16 item 6).
+void fixedBedComparison(const SuiteContext& context, SuiteResult& out, std::ostringstream& md);
 void retessellationStudy(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                          const dem::Scene& scene, SuiteResult& out, std::ostringstream& md);
 

@@ -337,6 +337,8 @@ public:
       out.plots.push_back(makePlot(rem, context.outDir));
     }
 
+    if (partEnabled("fixed_bed"))
+      fixedBedComparison(context, out, md);
     if (partEnabled("checks"))
       pnmDynamicsChecks(context, p, cell, packing,
                         p.checkRe == p.retessellationRe ? pnmAtStudyRe : std::nullopt, out, md);

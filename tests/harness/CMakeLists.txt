@@ -1,7 +1,7 @@
 # Harness unit tests (LABELS unit): scene errors and overrides, every case file under cases/ (and
 # the [pnm] and [lbm] scenes of cases/fluid/ run and checked), the real `porebench` binary (exit codes, nothing
 # written on bad input, output files), summary.json round-trip, atomic writes, self-contained reports.
-add_executable(harness_tests SceneReaderTest.cpp SchemaTest.cpp SceneOverridesTest.cpp CaseFilesTest.cpp CliTest.cpp InputChecksTest.cpp FaultTest.cpp OutputTest.cpp ReportTest.cpp MetricsTest.cpp ExpandedBedTest.cpp ProgressTest.cpp StatisticsTest.cpp CellStatisticsTest.cpp DragTest.cpp HeadlinesTest.cpp)
+add_executable(harness_tests SceneReaderTest.cpp SchemaTest.cpp SceneOverridesTest.cpp CaseFilesTest.cpp CliTest.cpp InputChecksTest.cpp FaultTest.cpp OutputTest.cpp ReportTest.cpp MetricsTest.cpp ExpandedBedTest.cpp ProgressTest.cpp StatisticsTest.cpp CellStatisticsTest.cpp DragTest.cpp FixedBedTest.cpp HeadlinesTest.cpp)
 target_link_libraries(harness_tests PRIVATE porebench_harness porebench_options GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE POREBENCH_EXE="$<TARGET_FILE:porebench>")
 add_dependencies(harness_tests porebench)
