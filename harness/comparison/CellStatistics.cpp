@@ -202,4 +202,33 @@ PairComparison compareRuns(const RunResult& test, const RunResult& ref, std::siz
   return c;
 }
 
+SeedFloor seedFloor(const RunResult& a, const RunResult& b, const std::vector<double>& edges) {
+  const std::vector<double> va = metrics::normalisedFluctuation(a.vzRelative);
+  const std::vector<double> vb = metrics::normalisedFluctuation(b.vzRelative);
+  SeedFloor f;
+  f.hellinger = metrics::hellinger(metrics::histogram(va, edges), metrics::histogram(vb, edges));
+  f.ks = metrics::kolmogorovSmirnov(va, vb);
+  f.wasserstein1 = metrics::wasserstein1(va, vb);
+  f.forceRel = metrics::relativeError(std::fabs(a.meanForceZ), std::fabs(b.meanForceZ));
+  f.permeabilityRel = metrics::relativeError(a.apparentPermeability, b.apparentPermeability);
+  return f;
+}
+
+SeedFloor largerFloor(const SeedFloor& x, const SeedFloor& y) {
+  return {std::max(x.hellinger, y.hellinger), std::max(x.ks, y.ks), std::max(x.wasserstein1, y.wasserstein1),
+          std::max(x.forceRel, y.forceRel), std::max(x.permeabilityRel, y.permeabilityRel)};
+}
+
+void applySeedFloor(PairComparison& c, const SeedFloor& f) {
+  const auto apply = [](MetricEstimate& m, double floor) {
+    m.splitHalfFloor = m.noiseFloor;
+    setFloor(m, floor);
+  };
+  apply(c.hellinger, f.hellinger);
+  apply(c.ks, f.ks);
+  apply(c.wasserstein1, f.wasserstein1);
+  apply(c.forceRel, f.forceRel);
+  apply(c.permeabilityRel, f.permeabilityRel);
+}
+
 } // namespace harness::comparison

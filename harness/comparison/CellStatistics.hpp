@@ -52,6 +52,8 @@ struct MetricEstimate {
   double value = 0.0, lo = 0.0, hi = 0.0;
   double noiseFloor = std::numeric_limits<double>::quiet_NaN(); // NaN: none
   bool distinguishable = true; // lo > noiseFloor (true where there is no floor)
+  // The split-half floor where applySeedFloor replaced it by the two-seed one (NaN: not replaced).
+  double splitHalfFloor = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct RunState {
@@ -82,6 +84,20 @@ struct PairComparison {
 // `test` against `ref` (the PNM against the LBM); the block lengths come from diagnose().
 PairComparison compareRuns(const RunResult& test, const RunResult& ref, std::size_t testBlock,
                            std::size_t refBlock, const StatisticsOptions& options = {});
+
+// The two-seed noise floor (issue 16 item 2): the same metrics between two runs of one method on two
+// packings of the cell (another dem::randomPacking seed, the same Re and drive), point values; the
+// Hellinger distance on `edges` (the PNM-LBM comparison's bins, so floor and distance share bins).
+// The packing-to-packing spread of a method is what a PNM-LBM distance has to exceed to say the
+// methods differ rather than the packings; it includes each window's sampling noise.
+struct SeedFloor {
+  double hellinger = 0, ks = 0, wasserstein1 = 0, forceRel = 0, permeabilityRel = 0;
+};
+SeedFloor seedFloor(const RunResult& a, const RunResult& b, const std::vector<double>& edges);
+// The larger of the given methods' seed floors (elementwise).
+SeedFloor largerFloor(const SeedFloor& x, const SeedFloor& y);
+// Replaces each metric's split-half floor by `f` (kept in splitHalfFloor), distinguishable = lo > f.
+void applySeedFloor(PairComparison& c, const SeedFloor& f);
 
 // The snapshots of a run (vzRelative split by sample, every snapshot the same particles).
 std::vector<std::vector<double>> snapshots(const RunResult& r);

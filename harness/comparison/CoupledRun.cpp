@@ -112,10 +112,14 @@ void expectSame(const char* what, double file, double code) {
 } // namespace
 
 dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing) {
-  const SceneFile file =
-      loadCaseFile("periodic_cell/cell.toml",
-                   {{"materials.0.density", tomlLiteral(cell.particleDensity)},
-                    {"gravity.acceleration", tomlLiteral(dem::Vec3{0.0, 0.0, -cell.reducedGravity()})}});
+  SceneOverrideList overrides{
+      {"materials.0.density", tomlLiteral(cell.particleDensity)},
+      {"gravity.acceleration", tomlLiteral(dem::Vec3{0.0, 0.0, -cell.reducedGravity()})}};
+  // A second packing (the two-seed noise floor, issue 16) changes the file's seed; the default seed
+  // is the file's own, so its check below still holds.
+  if (cell.seed != CellParameters{}.seed)
+    overrides.emplace_back("particles.0.seed", std::to_string(cell.seed));
+  const SceneFile file = loadCaseFile("periodic_cell/cell.toml", overrides);
   const dem::Scene& s = file.scene;
   const double l = cell.side();
   for (int k = 0; k < 3; ++k) {

@@ -85,6 +85,9 @@ struct SuiteParameters {
   // The network periodic in z with the pressure difference as a jump (the LBM's problem); the
   // paper's fixed-pressure faces run as a sensitivity case at retessellationRe.
   bool pnmPeriodicFlowAxis = true;
+  // Two-seed noise floor (issue 16 item 2; PeriodicCellSeeds.cpp): 0 none (split halves), 1 the
+  // DEM-PNM on a second packing (quick: it is cheap), 2 also the DEM-LBM (full).
+  int seedFloorMethods = 1;
 };
 
 // Developer knobs (documented in the README): PERIODIC_CELL_RE="1,10" runs a subset of the Reynolds
@@ -141,7 +144,10 @@ inline SuiteParameters parametersFor(bool quick) {
     p.maxSettleBlocks = 10;
     p.lbmDevelopMaxSteps = 40000;
     p.reMatchIterations = 4;
+    p.seedFloorMethods = 2;
   }
+  if (const std::vector<double> f = envList("PERIODIC_CELL_SEED_FLOOR", {}); !f.empty())
+    p.seedFloorMethods = static_cast<int>(f.front());
   if (const std::vector<double> n = envList("PERIODIC_CELL_N", {}); !n.empty())
     p.resolution = n.front();
   if (const std::vector<double> m = envList("PERIODIC_CELL_REMATCH", {}); !m.empty())
@@ -223,6 +229,8 @@ inline void putEstimate(CaseResult& c, const std::string& name, const MetricEsti
     c.metrics[name + "_noise_floor"] = m.noiseFloor;
     c.metrics[name + "_distinguishable"] = m.distinguishable ? 1.0 : 0.0;
   }
+  if (!std::isnan(m.splitHalfFloor))
+    c.metrics[name + "_split_half_floor"] = m.splitHalfFloor;
 }
 
 // The state diagnostics of one run (CellStatistics.hpp) as metrics.
@@ -321,6 +329,12 @@ void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, co
 void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                       const dem::Scene& scene, const std::optional<RunResult>& periodicPnm,
                       const std::optional<RunResult>& lbm, SuiteResult& out, std::ostringstream& md);
+// The two-seed floor at `re` (PeriodicCellSeeds.cpp): nullopt when seedFloorMethods is 0 or every
+// second run stopped; one row per second run in `notes`, one case each in `out`.
+std::optional<SeedFloor> twoSeedFloor(const SuiteParameters& p, const CellParameters& cell, double re,
+                                      const RunResult& pnm, const RunResult& lbm,
+                                      const std::vector<double>& edges, int threads, SuiteResult& out,
+                                      std::ostringstream& notes);
 // Part `fixed_bed` (PeriodicCellFixedBed.cpp): the PNM's drag on the drag suite's fixed arrays
 // against the stored converged LBM drag and BVK, per Re and phi (issue 16 item 6).
 void fixedBedComparison(const SuiteContext& context, SuiteResult& out, std::ostringstream& md);

@@ -70,9 +70,17 @@ public:
           "mean F_z / W | std v' | std v' (middle 60 % of z) | wall (s) | wall / simulated s "
           "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::ostringstream metricsTable, stops;
-    metricsTable << "\nEach PNM-LBM metric: value [95 % bootstrap interval] (noise floor; `~` = not "
-                    "distinguishable from it).\n\n| Re | hellinger (FD bins) | ks | wasserstein1 | "
+    metricsTable << "\nEach PNM-LBM metric: value [95 % bootstrap interval] (noise floor: `seeds` = the "
+                    "larger method's distance between two packings, which decides, beside the split halves "
+                    "of one run; `~` = not distinguishable from it).\n\n| Re | hellinger (FD bins) | ks | "
+                    "wasserstein1 | "
                     "force_rel_error | permeability_rel_error |\n|---|---|---|---|---|---|\n";
+    std::ostringstream seedTable;
+    seedTable
+        << "\nSecond packing (seed + 1) of the same cell, same Re and drive: each metric between the "
+           "two packings' runs of one method (the two-seed noise floor).\n\n| Re | method | hellinger | "
+           "ks | wasserstein1 | force_rel | permeability_rel | measured Re | CPU (s) |\n"
+           "|---|---|---|---|---|---|---|---|---|\n";
     std::ostringstream stateTable;
     stateTable << "\n| Re | method | state | Z | contact load share | lag-1 autocorrelation | "
                   "decorrelation (t_c) | window (t_c) | settle (t_c) | slip slope over window (m/s^2) | "
@@ -162,7 +170,14 @@ public:
       so.maxBins = p.maxPdfBins;
       const RunState statePnm = diagnose(pnm, cell, pnmRun->flow, so);
       const RunState stateLbm = diagnose(lbm, cell, lbmRun->flow, so);
-      const PairComparison pc = compareRuns(pnm, lbm, statePnm.blockLength, stateLbm.blockLength, so);
+      PairComparison pc = compareRuns(pnm, lbm, statePnm.blockLength, stateLbm.blockLength, so);
+      const bool seeded = [&] {
+        const std::optional<SeedFloor> f =
+            twoSeedFloor(p, cell, re, pnm, lbm, pc.a.edges, context.threads, out, seedTable);
+        if (f)
+          applySeedFloor(pc, *f);
+        return f.has_value();
+      }();
       Comparison cmp;
       cmp.hellinger = pc.hellinger.value;
       cmp.ks = pc.ks.value;
@@ -220,8 +235,11 @@ public:
         out.datasets.push_back({base + "/pdf_density", h.density, {}, "1"});
       }
       out.datasets.push_back({"/periodic_cell/Re_" + reLabel(re) + "/pdf_edges", cmp.a.edges, {}, "1"});
-      const auto cellText = [](const MetricEstimate& m) {
-        return fmt::format("{} ({}{:.3g})", withInterval(m), m.distinguishable ? "" : "~ ", m.noiseFloor);
+      const auto cellText = [seeded](const MetricEstimate& m) {
+        return seeded ? fmt::format("{} ({}seeds {:.3g}; halves {:.3g})", withInterval(m),
+                                    m.distinguishable ? "" : "~ ", m.noiseFloor, m.splitHalfFloor)
+                      : fmt::format("{} ({}halves {:.3g})", withInterval(m), m.distinguishable ? "" : "~ ",
+                                    m.noiseFloor);
       };
       metricsTable << fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", re, cellText(pc.hellinger),
                                   cellText(pc.ks), cellText(pc.wasserstein1), cellText(pc.forceRel),
@@ -255,7 +273,8 @@ public:
                                 re, cmp.a.density.size(), cmp.hellinger, cmp.ks, cmp.w1);
       out.plots.push_back(makePlot(pdf, context.outDir));
     }
-    md << stops.str() << metricsTable.str() << "\n#### State of the cell over the window\n"
+    md << stops.str() << metricsTable.str() << (p.seedFloorMethods > 0 ? seedTable.str() : std::string())
+       << "\n#### State of the cell over the window\n"
        << stateTable.str()
        << fmt::format(
               "\nt_c = d / U_int, the particle-crossing time at the nominal slip. State: `jammed` when the "
@@ -264,8 +283,8 @@ public:
               "interval excludes zero; a PDF from a jammed or drifting cell describes that state, not a "
               "quasi-steady suspension. Contact load share = <|F_c,z|> / W'. Intervals: circular block "
               "bootstrap of the window's snapshots (block = the decorrelation time, seed fixed); noise "
-              "floor = the same metric between the two halves of the window of one run, the larger of "
-              "the two methods'.\n",
+              "floor = the same metric between the runs on two packings (where run, see above), else "
+              "between the two halves of the window of one run, the larger of the two methods'.\n",
               StatisticsOptions{}.jamCoordination);
     md << fmt::format(
         "\nReading the table: `steady = no` means the quasi-steady criterion (over the samples of the last "

@@ -188,3 +188,33 @@ TEST(CellStatistics, PeriodicNetworkForceControlHalvesTheForceErrorEachExchange)
 }
 
 } // namespace
+
+// The two-seed floor (issue 16 item 2): runs whose particles keep their offsets (a frozen packing)
+// differ from packing to packing by far more than between the halves of one window. Two packings of
+// the same "method" then look distinguishable against the split halves and not against the two-seed
+// floor of the same method; identical runs have a zero seed floor.
+TEST(CellStatistics, TwoSeedFloorCoversThePackingToPackingSpreadSplitHalvesMiss) {
+  const auto frozen = [](std::uint64_t seed, double spread) {
+    RunResult r = syntheticRun(seed, -0.01, spread, 0.999);
+    r.meanForceZ = stats::mean(r.sampleMeanForce);
+    return r;
+  };
+  const RunResult a = frozen(11, 0.003), b = frozen(12, 0.003), c = frozen(13, 0.003), d = frozen(14, 0.003);
+  PairComparison pc = compareRuns(a, c, 16, 16);
+  EXPECT_TRUE(pc.wasserstein1.distinguishable); // split halves of frozen runs: a floor near zero
+  EXPECT_LT(pc.wasserstein1.noiseFloor, 0.5 * pc.wasserstein1.value);
+  const SeedFloor same = seedFloor(a, a, pc.a.edges);
+  EXPECT_EQ(same.wasserstein1, 0.0);
+  EXPECT_EQ(same.hellinger, 0.0);
+  EXPECT_EQ(same.permeabilityRel, 0.0);
+  const SeedFloor f = largerFloor(seedFloor(a, b, pc.a.edges), seedFloor(c, d, pc.a.edges));
+  const double halves = pc.wasserstein1.noiseFloor;
+  applySeedFloor(pc, f);
+  EXPECT_EQ(pc.wasserstein1.splitHalfFloor, halves);
+  EXPECT_EQ(pc.wasserstein1.noiseFloor, f.wasserstein1);
+  EXPECT_FALSE(pc.wasserstein1.distinguishable);
+  // A run of another distribution stays distinguishable against the same floor.
+  PairComparison shifted = compareRuns(frozen(15, 0.009), a, 16, 16);
+  applySeedFloor(shifted, f);
+  EXPECT_TRUE(shifted.wasserstein1.distinguishable);
+}
