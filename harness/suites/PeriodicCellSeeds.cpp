@@ -15,13 +15,12 @@ std::optional<SeedFloor> twoSeedFloor(const SuiteParameters& p, const CellParame
     return std::nullopt;
   CellParameters second = cell;
   second.seed = cell.seed + 1;
-  const dem::Packing packing = cellPacking(second);
-  const dem::Scene scene = cellScene(second, packing);
   std::optional<SeedFloor> floor;
   for (const std::string method : {"pnm", "lbm"}) {
     if (method == "lbm" && p.seedFloorMethods < 2)
       break;
     try {
+      const dem::Scene scene = cellScene(second, cellPacking(second));
       std::cerr << "  DEM-" << (method == "pnm" ? "PNM" : "LBM") << ", second packing (seed " << second.seed
                 << ") ...\n";
       const MatchedRun m = runMatched(p, second, scene, re, method, threads);

@@ -218,3 +218,15 @@ TEST(CellStatistics, TwoSeedFloorCoversThePackingToPackingSpreadSplitHalvesMiss)
   applySeedFloor(shifted, f);
   EXPECT_TRUE(shifted.wasserstein1.distinguishable);
 }
+
+// The second packing of the two-seed floor: the scene file takes the other seed (an override), so
+// its particles are those of cellPacking with that seed, and differ from the first packing's.
+TEST(CellStatistics, CellSceneTakesASecondSeed) {
+  CellParameters second;
+  second.seed += 1;
+  const dem::Packing p = cellPacking(second);
+  const dem::Scene s = cellScene(second, p);
+  ASSERT_EQ(s.particles.size(), p.size());
+  EXPECT_EQ(s.particles[0].position.x, p.centre[0].x);
+  EXPECT_NE(p.centre[0].x, cellPacking(CellParameters{}).centre[0].x);
+}
