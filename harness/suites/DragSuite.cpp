@@ -1,6 +1,7 @@
 // Suite `drag` (issue 12 item 5): the normalised drag F_d / (3 pi mu d U_s) on random fixed arrays
 // of equal spheres at solid fractions 0.1-0.6 and particle Reynolds numbers 0.1-200, several seeds,
-// by the pore network (inertial throat law on) and the lattice Boltzmann solver at several
+// by the pore network (inertial throat law on; its default law `pnm` and the calibrated series law of
+// issue 11, `pnm-series`) and the lattice Boltzmann solver at several
 // resolutions, each flux-controlled to the target Re (harness/Drag.hpp, the run of `porebench drag`).
 //
 // Packings: dem::randomPacking, periodic on x, y, z, flow along z, no radius spread. At these solid
