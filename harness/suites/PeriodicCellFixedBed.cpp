@@ -112,8 +112,9 @@ void fixedBedComparison(const SuiteContext& context, SuiteResult& out, std::ostr
             c.metrics["lbm_convergence_error"] = e.lbmFloor;
             c.metrics["rel_error_lbm_distinguishable"] = e.distinguishable ? 1.0 : 0.0;
             c.reference = ReferenceValue{x.value, "reference/lbm_drag (our LBM, Richardson value)"};
-            lbmText = fmt::format("{:.4g} ({}, {:.2g})", x.value,
-                                  x.monotone ? fmt::format("{:.2g}", x.order) : "not monotone", x.floor);
+            lbmText =
+                fmt::format("{:.4g} ({}, {:.2g})", x.value,
+                            x.monotone ? fmt::format("{:.2g}", x.order) : "no order in [0.3, 4]", x.floor);
             relText = fmt::format("{:+.3f} [{:+.3f}, {:+.3f}] ({}{:.2g})", e.relLbm, e.relLbmLo, e.relLbmHi,
                                   e.distinguishable ? "" : "~ ", e.floor);
             PlotSeries& s = errLbm[law.label + fmt::format(" phi {:g}", phi)];
