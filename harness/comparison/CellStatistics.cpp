@@ -124,7 +124,7 @@ RunState diagnose(const RunResult& r, const CellParameters& cell, const FlowPoin
   st.undetermined = !st.slipTrend.resolved || !st.rmsTrend.resolved;
   st.jammed = st.coordination.value >= o.jamCoordination;
   for (const auto& [k, v] : r.diagnostics)
-    if (k == "mass_added_fraction")
+    if (k == "mass_change_fraction") // lbm::LbmFluidModel since issue 12 (the boundary keeps the mass)
       st.massChange = v;
   return st;
 }
@@ -222,7 +222,7 @@ SeedFloor largerFloor(const SeedFloor& x, const SeedFloor& y) {
 void applySeedFloor(PairComparison& c, const SeedFloor& f) {
   const auto apply = [](MetricEstimate& m, double floor) {
     m.splitHalfFloor = m.noiseFloor;
-    setFloor(m, floor);
+    setFloor(m, std::isnan(m.noiseFloor) ? floor : std::max(floor, m.noiseFloor));
   };
   apply(c.hellinger, f.hellinger);
   apply(c.ks, f.ks);

@@ -96,7 +96,11 @@ struct SeedFloor {
 SeedFloor seedFloor(const RunResult& a, const RunResult& b, const std::vector<double>& edges);
 // The larger of the given methods' seed floors (elementwise).
 SeedFloor largerFloor(const SeedFloor& x, const SeedFloor& y);
-// Replaces each metric's split-half floor by `f` (kept in splitHalfFloor), distinguishable = lo > f.
+// Each metric's floor becomes the larger of `f` and its split-half floor (kept in splitHalfFloor),
+// distinguishable = lo > floor. The larger, not the seed floor alone: measured at Re = 1 (quick), the
+// two packings' force errors are 0 (both runs hold the buoyant weight by construction) and their
+// permeability error 0.012 against 0.030 between the halves of one drifting window, so the seed floor
+// alone would have lowered the floor where the within-run drift is the larger noise.
 void applySeedFloor(PairComparison& c, const SeedFloor& f);
 
 // The snapshots of a run (vzRelative split by sample, every snapshot the same particles).

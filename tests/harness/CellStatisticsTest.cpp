@@ -211,7 +211,8 @@ TEST(CellStatistics, TwoSeedFloorCoversThePackingToPackingSpreadSplitHalvesMiss)
   const double halves = pc.wasserstein1.noiseFloor;
   applySeedFloor(pc, f);
   EXPECT_EQ(pc.wasserstein1.splitHalfFloor, halves);
-  EXPECT_EQ(pc.wasserstein1.noiseFloor, f.wasserstein1);
+  EXPECT_EQ(pc.wasserstein1.noiseFloor, std::max(f.wasserstein1, halves));
+  EXPECT_GT(f.wasserstein1, halves); // frozen offsets: the packings differ more than the halves
   EXPECT_FALSE(pc.wasserstein1.distinguishable);
   // A run of another distribution stays distinguishable against the same floor.
   PairComparison shifted = compareRuns(frozen(15, 0.009), a, 16, 16);
