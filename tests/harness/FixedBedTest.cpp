@@ -38,13 +38,13 @@ TEST(FixedBed, RichardsonRefusesAnOrderForANonMonotoneSeries) {
   EXPECT_THROW(convergedValue({8, 12}, {1.0, 1.1}), std::invalid_argument);
 }
 
-// The stored series give the Richardson values docs/suites.md quotes for them (19.14, order 1.7;
-// 6.612, 1.8; 22.15, 3.7).
+// The stored series give the Richardson values docs/suites.md and reference/lbm_drag/SOURCE.md quote
+// for them (19.14, order 1.7; 6.612, 1.8; 19.19, 1.74; 22.15, 3.7).
 TEST(FixedBed, StoredLbmSeriesGiveTheDocumentedRichardsonValues) {
   const auto& s = reference::lbm_drag::series();
-  ASSERT_GE(s.size(), 3u);
-  const double expected[3][2] = {{19.14, 1.7}, {6.612, 1.8}, {22.15, 3.7}};
-  for (int i = 0; i < 3; ++i) {
+  ASSERT_GE(s.size(), 4u);
+  const double expected[4][2] = {{19.14, 1.7}, {6.612, 1.8}, {19.19, 1.74}, {22.15, 3.7}};
+  for (int i = 0; i < 4; ++i) {
     const ConvergedValue e = convergedValue(s[i].cellsPerDiameter, s[i].drag);
     EXPECT_NEAR(e.value, expected[i][0], 0.006 * expected[i][0]) << i;
     EXPECT_NEAR(e.order, expected[i][1], 0.05) << i;
