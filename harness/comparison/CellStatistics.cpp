@@ -222,6 +222,7 @@ SeedFloor largerFloor(const SeedFloor& x, const SeedFloor& y) {
 void applySeedFloor(PairComparison& c, const SeedFloor& f) {
   const auto apply = [](MetricEstimate& m, double floor) {
     m.splitHalfFloor = m.noiseFloor;
+    m.seedFloor = floor;
     setFloor(m, std::isnan(m.noiseFloor) ? floor : std::max(floor, m.noiseFloor));
   };
   apply(c.hellinger, f.hellinger);

@@ -52,8 +52,10 @@ struct MetricEstimate {
   double value = 0.0, lo = 0.0, hi = 0.0;
   double noiseFloor = std::numeric_limits<double>::quiet_NaN(); // NaN: none
   bool distinguishable = true; // lo > noiseFloor (true where there is no floor)
-  // The split-half floor where applySeedFloor replaced it by the two-seed one (NaN: not replaced).
+  // Where applySeedFloor set the floor: the split-half and the two-seed floors it took the larger of
+  // (NaN: not set).
   double splitHalfFloor = std::numeric_limits<double>::quiet_NaN();
+  double seedFloor = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct RunState {
@@ -96,9 +98,9 @@ struct SeedFloor {
 SeedFloor seedFloor(const RunResult& a, const RunResult& b, const std::vector<double>& edges);
 // The larger of the given methods' seed floors (elementwise).
 SeedFloor largerFloor(const SeedFloor& x, const SeedFloor& y);
-// Each metric's floor becomes the larger of `f` and its split-half floor (kept in splitHalfFloor),
-// distinguishable = lo > floor. The larger, not the seed floor alone: measured at Re = 1 (quick), the
-// two packings' force errors are 0 (both runs hold the buoyant weight by construction) and their
+// Each metric's floor becomes the larger of `f` (kept in seedFloor) and its split-half floor (kept in
+// splitHalfFloor), distinguishable = lo > floor. The larger, not the seed floor alone: measured at Re = 1
+// (quick), the two packings' force errors are 0 (both runs hold the buoyant weight by construction) and their
 // permeability error 0.012 against 0.030 between the halves of one drifting window, so the seed floor
 // alone would have lowered the floor where the within-run drift is the larger noise.
 void applySeedFloor(PairComparison& c, const SeedFloor& f);

@@ -231,6 +231,8 @@ inline void putEstimate(CaseResult& c, const std::string& name, const MetricEsti
   }
   if (!std::isnan(m.splitHalfFloor))
     c.metrics[name + "_split_half_floor"] = m.splitHalfFloor;
+  if (!std::isnan(m.seedFloor))
+    c.metrics[name + "_seed_floor"] = m.seedFloor;
 }
 
 // The state diagnostics of one run (CellStatistics.hpp) as metrics.

@@ -2,7 +2,7 @@
 // method(s) named by SuiteParameters::seedFloorMethods run again on a second packing of the cell
 // (CellParameters::seed + 1, the same porosity, drive and Re); the PNM-LBM distances are then marked
 // distinguishable against the larger method's seed-to-seed distance (CellStatistics.hpp,
-// seedFloor) instead of the split halves of one run, which are still printed beside it.
+// seedFloor) or the split halves of one run, whichever is larger (both are printed).
 #include "harness/suites/PeriodicCellParts.hpp"
 
 namespace harness::periodic_cell {

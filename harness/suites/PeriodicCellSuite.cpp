@@ -70,9 +70,10 @@ public:
           "mean F_z / W | std v' | std v' (middle 60 % of z) | wall (s) | wall / simulated s "
           "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::ostringstream metricsTable, stops;
-    metricsTable << "\nEach PNM-LBM metric: value [95 % bootstrap interval] (noise floor: `seeds` = the "
-                    "larger method's distance between two packings, which decides, beside the split halves "
-                    "of one run; `~` = not distinguishable from it).\n\n| Re | hellinger (FD bins) | ks | "
+    metricsTable << "\nEach PNM-LBM metric: value [95 % bootstrap interval] (noise floor: the larger of "
+                    "`seeds`, the larger method's distance between two packings, and `halves`, between the "
+                    "two halves of one run's window; `~` = not distinguishable from it).\n\n| Re | hellinger "
+                    "(FD bins) | ks | "
                     "wasserstein1 | "
                     "force_rel_error | permeability_rel_error |\n|---|---|---|---|---|---|\n";
     std::ostringstream seedTable;
@@ -236,8 +237,8 @@ public:
       }
       out.datasets.push_back({"/periodic_cell/Re_" + reLabel(re) + "/pdf_edges", cmp.a.edges, {}, "1"});
       const auto cellText = [seeded](const MetricEstimate& m) {
-        return seeded ? fmt::format("{} ({}seeds {:.3g}; halves {:.3g})", withInterval(m),
-                                    m.distinguishable ? "" : "~ ", m.noiseFloor, m.splitHalfFloor)
+        return seeded ? fmt::format("{} ({}seeds {:.3g}, halves {:.3g})", withInterval(m),
+                                    m.distinguishable ? "" : "~ ", m.seedFloor, m.splitHalfFloor)
                       : fmt::format("{} ({}halves {:.3g})", withInterval(m), m.distinguishable ? "" : "~ ",
                                     m.noiseFloor);
       };
@@ -283,8 +284,8 @@ public:
               "interval excludes zero; a PDF from a jammed or drifting cell describes that state, not a "
               "quasi-steady suspension. Contact load share = <|F_c,z|> / W'. Intervals: circular block "
               "bootstrap of the window's snapshots (block = the decorrelation time, seed fixed); noise "
-              "floor = the same metric between the runs on two packings (where run, see above), else "
-              "between the two halves of the window of one run, the larger of the two methods'.\n",
+              "floor = the larger of the same metric between the runs on two packings (where run, see "
+              "above) and between the two halves of the window of one run, the larger method's.\n",
               StatisticsOptions{}.jamCoordination);
     md << fmt::format(
         "\nReading the table: `steady = no` means the quasi-steady criterion (over the samples of the last "
@@ -328,7 +329,9 @@ public:
                      "dashed",
                      kFloor}};
       rel.caption = "Window-mean particle-fluid force and apparent permeability mu U_s / G, DEM-PNM relative "
-                    "to DEM-LBM; the band is the permeability error's noise floor (split halves of one run).";
+                    "to DEM-LBM; the band is the permeability error's noise floor (the larger of the "
+                    "two-packing and the "
+                    "split-half floors).";
       out.plots.push_back(makePlot(rel, context.outDir));
       PlotSpec cost;
       cost.name = "periodic-cell-cost-vs-re";

@@ -212,6 +212,7 @@ TEST(CellStatistics, TwoSeedFloorCoversThePackingToPackingSpreadSplitHalvesMiss)
   applySeedFloor(pc, f);
   EXPECT_EQ(pc.wasserstein1.splitHalfFloor, halves);
   EXPECT_EQ(pc.wasserstein1.noiseFloor, std::max(f.wasserstein1, halves));
+  EXPECT_EQ(pc.wasserstein1.seedFloor, f.wasserstein1);
   EXPECT_GT(f.wasserstein1, halves); // frozen offsets: the packings differ more than the halves
   EXPECT_FALSE(pc.wasserstein1.distinguishable);
   // A run of another distribution stays distinguishable against the same floor.
