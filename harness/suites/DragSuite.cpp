@@ -1,6 +1,7 @@
 // Suite `drag` (issue 12 item 5): the normalised drag F_d / (3 pi mu d U_s) on random fixed arrays
 // of equal spheres at solid fractions 0.1-0.6 and particle Reynolds numbers 0.1-200, several seeds,
-// by the pore network (inertial throat law on) and the lattice Boltzmann solver at several
+// by the pore network (inertial throat law on; its default law `pnm` and the calibrated series law of
+// issue 11, `pnm-series`) and the lattice Boltzmann solver at several
 // resolutions, each flux-controlled to the target Re (harness/Drag.hpp, the run of `porebench drag`).
 //
 // Packings: dem::randomPacking, periodic on x, y, z, flow along z, no radius spread. At these solid
@@ -19,9 +20,11 @@
 // Sample runs:
 //   build/release/harness/porebench suite drag --quick --out out/drag-quick   (about a minute)
 //   build/release/harness/porebench suite drag --out out/drag   (hours on 2 cores; docs/suites.md)
-#include "dem/PackingGenerator.hpp"
+#include "dempnm/Permeability.hpp"
 #include "harness/Drag.hpp"
 #include "harness/Plot.hpp"
+#include "harness/comparison/FixedBed.hpp"
+#include "harness/suites/BedCalibrated.hpp"
 #include "harness/suites/EnvKnobs.hpp"
 #include "harness/suites/Headlines.hpp"
 #include "harness/suites/Suites.hpp"
@@ -69,14 +72,19 @@ DragPlan dragPlan(bool quick) {
   return p;
 }
 
-constexpr double kRadius = 0.5e-3; // m: d = 1 mm
 constexpr double kViscosity = 1.8e-5, kDensity = 1.2;
 
-dem::Packing makeArray(double phi, int spheres, int seed) {
-  const double side = std::cbrt(spheres * 4.0 / 3.0 * M_PI * kRadius * kRadius * kRadius / phi);
-  const dem::Box box{{0, 0, 0}, {side, side, side}};
-  return dem::randomPacking(box, {true, true, true}, 1.0 - phi, kRadius, 0.0,
-                            static_cast<std::uint64_t>(1000 + seed));
+// The PNM laws of the drag suite: the default (thompson_fogler, paper_eq5 inertial term, C_I = 1)
+// and the calibrated series law of issue 11 (harness/suites/BedCalibrated.hpp), as "pnm-series".
+void setPnmLaw(std::any& options, const std::string& method) {
+  if (method != "pnm-series")
+    return;
+  auto& o = std::any_cast<dempnm::PnmOptions&>(options);
+  for (const bed::CalibratedLaw& l : bed::calibratedLaws())
+    if (l.viscous == "thompson_fogler_series") {
+      o.conductance = l.viscous;
+      o.inertialFactor = l.inertialFactor;
+    }
 }
 
 struct Point {
@@ -98,14 +106,16 @@ public:
     out.suite = name();
     std::vector<Point> points;
     std::vector<std::string> methods;
-    if (plan.pnm)
+    if (plan.pnm) {
       methods.push_back("pnm");
+      methods.push_back("pnm-series");
+    }
     for (double n : plan.resolutions)
       methods.push_back(fmt::format("lbm-{:g}", n));
     for (double phi : plan.solidFractions)
       for (int seed = 0; seed < plan.seeds; ++seed) {
         dem::PermeabilityProblem problem;
-        problem.packing = makeArray(phi, plan.spheres, seed);
+        problem.packing = comparison::dragArray(phi, plan.spheres, seed);
         problem.axis = 2;
         problem.viscosity = kViscosity;
         problem.density = kDensity;
@@ -140,6 +150,7 @@ private:
       const FluidModelRow& row = fluidModel(c.method);
       std::any options = row.permeabilityDefaults();
       std::vector<std::string> keys;
+      setPnmLaw(options, method);
       if (lbm) {
         auto& o = std::any_cast<lbm::LbmOptions&>(options);
         o.resolution = resolution;

@@ -188,3 +188,47 @@ TEST(CellStatistics, PeriodicNetworkForceControlHalvesTheForceErrorEachExchange)
 }
 
 } // namespace
+
+// The two-seed floor (issue 16 item 2): runs whose particles keep their offsets (a frozen packing)
+// differ from packing to packing by far more than between the halves of one window. Two packings of
+// the same "method" then look distinguishable against the split halves and not against the two-seed
+// floor of the same method; identical runs have a zero seed floor.
+TEST(CellStatistics, TwoSeedFloorCoversThePackingToPackingSpreadSplitHalvesMiss) {
+  const auto frozen = [](std::uint64_t seed, double spread) {
+    RunResult r = syntheticRun(seed, -0.01, spread, 0.999);
+    r.meanForceZ = stats::mean(r.sampleMeanForce);
+    return r;
+  };
+  const RunResult a = frozen(11, 0.003), b = frozen(12, 0.003), c = frozen(13, 0.003), d = frozen(14, 0.003);
+  PairComparison pc = compareRuns(a, c, 16, 16);
+  EXPECT_TRUE(pc.wasserstein1.distinguishable); // split halves of frozen runs: a floor near zero
+  EXPECT_LT(pc.wasserstein1.noiseFloor, 0.5 * pc.wasserstein1.value);
+  const SeedFloor same = seedFloor(a, a, pc.a.edges);
+  EXPECT_EQ(same.wasserstein1, 0.0);
+  EXPECT_EQ(same.hellinger, 0.0);
+  EXPECT_EQ(same.permeabilityRel, 0.0);
+  const SeedFloor f = largerFloor(seedFloor(a, b, pc.a.edges), seedFloor(c, d, pc.a.edges));
+  const double halves = pc.wasserstein1.noiseFloor;
+  applySeedFloor(pc, f);
+  EXPECT_EQ(pc.wasserstein1.splitHalfFloor, halves);
+  EXPECT_EQ(pc.wasserstein1.noiseFloor, std::max(f.wasserstein1, halves));
+  EXPECT_EQ(pc.wasserstein1.seedFloor, f.wasserstein1);
+  EXPECT_GT(f.wasserstein1, halves); // frozen offsets: the packings differ more than the halves
+  EXPECT_FALSE(pc.wasserstein1.distinguishable);
+  // A run of another distribution stays distinguishable against the same floor.
+  PairComparison shifted = compareRuns(frozen(15, 0.009), a, 16, 16);
+  applySeedFloor(shifted, f);
+  EXPECT_TRUE(shifted.wasserstein1.distinguishable);
+}
+
+// The second packing of the two-seed floor: the scene file takes the other seed (an override), so
+// its particles are those of cellPacking with that seed, and differ from the first packing's.
+TEST(CellStatistics, CellSceneTakesASecondSeed) {
+  CellParameters second;
+  second.seed += 1;
+  const dem::Packing p = cellPacking(second);
+  const dem::Scene s = cellScene(second, p);
+  ASSERT_EQ(s.particles.size(), p.size());
+  EXPECT_EQ(s.particles[0].position.x, p.centre[0].x);
+  EXPECT_NE(p.centre[0].x, cellPacking(CellParameters{}).centre[0].x);
+}
