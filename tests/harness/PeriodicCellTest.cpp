@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -66,8 +67,27 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   dem::Simulation sim(scene, {});
   sim.setFluidModel(std::move(model));
   CellRun r;
+  const double gravityZ = scene.effects.gravity ? scene.effects.gravity->acceleration.z : 0.0;
+  const auto printState = [&](const char* when) { // Z, contact load share, overlap (issue 12 jamming)
+    const std::size_t np = sim.velocities().size();
+    double share = 0.0;
+    const auto total = sim.forces();
+    const auto ext = sim.externalForce();
+    const auto m = sim.masses();
+    for (std::size_t i = 0; i < np; ++i)
+      share += std::fabs(total[i].z - m[i] * gravityZ - ext[i].z) / (static_cast<double>(np) * cell.buoyantWeight());
+    std::printf("  %s: t %.4g s, Z %.3f, contact |F_z|/W %.3f, max overlap/R %.2e\n", when, sim.time(),
+                2.0 * static_cast<double>(sim.contactCount()) / static_cast<double>(np), share,
+                sim.maxOverlapFraction());
+  };
+  printState("start");
+  const char* chunks = std::getenv("PC_CHUNKS"); // print the state so many times over the run
+  const int parts = chunks ? std::max(1, std::atoi(chunks)) : 1;
   try {
-    sim.runFor(dt * (static_cast<double>(lbmSteps) - 0.5));
+    for (int k = 1; k <= parts; ++k) {
+      sim.runFor(dt * (static_cast<double>(lbmSteps) / parts - (k == parts ? 0.5 : 0.0)));
+      printState("chunk");
+    }
   } catch (const lbm::DivergenceError& e) {
     r.stopped = true;
     r.message = e.what();
@@ -80,13 +100,16 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   r.forceOverWeight = fz / (cell.buoyantWeight() * static_cast<double>(packing.size()));
   std::printf("protected %d: %s, tau %.4f, %g cells/d: %g steps, stopped %d (%s), max Mach %.4f, mass change "
               "%.2e (max %.2e), "
-              "ledger %.2e, bounce-back shift %.2e, lubrication pairs max %g, F/W %.4f\n",
+              "ledger %.2e, bounce-back shift %.2e, lubrication pairs max %g (mean %g, min gap %.3g lu), "
+              "lubrication share of |F| %.4f, of F_z %.4f, develop steps %g, F/W %.4f\n",
               averageForce, lbm::toString(config.options.collision).c_str(), r.diagnostics["tau"],
               r.diagnostics["cells_per_diameter"], r.diagnostics["lbm_steps"], r.stopped, r.message.c_str(),
               r.diagnostics["mach_max_sampled"], r.diagnostics["mass_change_fraction"],
               r.diagnostics["mass_change_max_fraction"], r.diagnostics["mass_ledger_fraction"],
               r.diagnostics["bounce_back_mass_shift_fraction"], r.diagnostics["lubrication_pairs_max"],
-              r.forceOverWeight);
+              r.diagnostics["lubrication_pairs_mean"], r.diagnostics["lubrication_min_gap_lu"],
+              r.diagnostics["lubrication_force_share"], r.diagnostics["lubrication_drag_share"],
+              r.diagnostics["develop_flow_steps"], r.forceOverWeight);
   return r;
 }
 
@@ -112,7 +135,8 @@ TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndLubrication) {
 // each Re of the suite (minutes each; not in ctest). PC_SUITE=1: the suite's settings (1 % density
 // budget, developed start) instead of this file's hardest ones; PC_STEPS: coupled LBM steps; PC_N:
 // cells per diameter (12); PC_COLLISION=trt|bgk|regularised: that operator at every Re; PC_DENSITY:
-// the density-variation budget of lbm::LbmSettings (sets the lattice slip and so tau).
+// the density-variation budget of lbm::LbmSettings (sets the lattice slip and so tau); PC_CHUNKS: print
+// the coordination number, contact load share and largest overlap so many times over the run.
 //   PC_RE=1 build/release/tests/harness/harness_validation_tests --gtest_also_run_disabled_tests
 //     --gtest_filter='PeriodicCellLbm.DISABLED_At12*'
 TEST(PeriodicCellLbm, DISABLED_At12CellsPerDiameterWithoutDamping) {
