@@ -75,7 +75,8 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
     const auto ext = sim.externalForce();
     const auto m = sim.masses();
     for (std::size_t i = 0; i < np; ++i)
-      share += std::fabs(total[i].z - m[i] * gravityZ - ext[i].z) / (static_cast<double>(np) * cell.buoyantWeight());
+      share += std::fabs(total[i].z - m[i] * gravityZ - ext[i].z) /
+               (static_cast<double>(np) * cell.buoyantWeight());
     std::printf("  %s: t %.4g s, Z %.3f, contact |F_z|/W %.3f, max overlap/R %.2e\n", when, sim.time(),
                 2.0 * static_cast<double>(sim.contactCount()) / static_cast<double>(np), share,
                 sim.maxOverlapFraction());

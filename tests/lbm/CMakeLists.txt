@@ -6,7 +6,7 @@ target_link_libraries(lbm_unit_tests PRIVATE porebench_lbm porebench_options GTe
 gtest_discover_tests(lbm_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 add_executable(lbm_validation_tests lbm_flow_test.cpp lbm_drag_test.cpp lbm_hard_cases_test.cpp
-                                    lbm_lubrication_flow_test.cpp)
+                                    lbm_lubrication_flow_test.cpp lbm_galilean_test.cpp)
 target_link_libraries(lbm_validation_tests PRIVATE porebench_lbm porebench_options GTest::gtest_main)
 target_include_directories(lbm_validation_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(lbm_validation_tests PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)
