@@ -1,5 +1,5 @@
-# LBM tests: unit (lattice, kernels, in-place streaming, mapping) and validation (Poiseuille, shear wave, Zick-Homsy
-# drag, moving sphere, hard cases). Small lattices: the whole set runs in about a minute (Release), plus
+# LBM tests: unit (lattice, kernels, in-place streaming, mapping) and validation (Poiseuille, shear wave, Zick-Homsy drag,
+# moving sphere, hard cases, lattice-level Galilean invariance). Small lattices: the whole set runs in about a minute (Release), plus
 # LbmLubrication.SphereApproachingAWallWithin5PercentAt16CellsPerDiameter (48 x 48 x 58, about 95 s CPU).
 add_executable(lbm_unit_tests lbm_unit_test.cpp lbm_lubrication_test.cpp lbm_mass_test.cpp)
 target_link_libraries(lbm_unit_tests PRIVATE porebench_lbm porebench_options GTest::gtest_main)
