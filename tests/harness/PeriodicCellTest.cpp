@@ -68,18 +68,29 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   sim.setFluidModel(std::move(model));
   CellRun r;
   const double gravityZ = scene.effects.gravity ? scene.effects.gravity->acceleration.z : 0.0;
-  const auto printState = [&](const char* when) { // Z, contact load share, overlap (issue 12 jamming)
+  // The state of the packing (issue 12, is the cell jammed and why): Z, the mean |contact force z|
+  // per particle over the buoyant weight W, the largest overlap; the fluid force z per particle
+  // (mean and standard deviation over the particles, / W) and the particles' rms speed over the
+  // nominal superficial slip U_s.
+  const auto printState = [&](const char* when) {
     const std::size_t np = sim.velocities().size();
-    double share = 0.0;
+    const double w = cell.buoyantWeight(), nd = static_cast<double>(np);
+    double share = 0.0, fMean = 0.0, fSq = 0.0, vSq = 0.0;
     const auto total = sim.forces();
     const auto ext = sim.externalForce();
     const auto m = sim.masses();
-    for (std::size_t i = 0; i < np; ++i)
-      share += std::fabs(total[i].z - m[i] * gravityZ - ext[i].z) /
-               (static_cast<double>(np) * cell.buoyantWeight());
-    std::printf("  %s: t %.4g s, Z %.3f, contact |F_z|/W %.3f, max overlap/R %.2e\n", when, sim.time(),
-                2.0 * static_cast<double>(sim.contactCount()) / static_cast<double>(np), share,
-                sim.maxOverlapFraction());
+    const auto v = sim.velocities();
+    for (std::size_t i = 0; i < np; ++i) {
+      share += std::fabs(total[i].z - m[i] * gravityZ - ext[i].z) / (nd * w);
+      fMean += ext[i].z / (nd * w);
+      fSq += ext[i].z * ext[i].z / (nd * w * w);
+      vSq += dem::dot(v[i], v[i]) / nd;
+    }
+    std::printf(
+        "  %s: t %.4g s, Z %.3f, contact |F_z|/W %.3f, max overlap/R %.2e, fluid F_z/W mean %.3f std %.3f, "
+        "rms |v|/U_s %.3f\n",
+        when, sim.time(), 2.0 * static_cast<double>(sim.contactCount()) / nd, share, sim.maxOverlapFraction(),
+        fMean, std::sqrt(std::max(0.0, fSq - fMean * fMean)), std::sqrt(vSq) / flow.superficialSlip);
   };
   printState("start");
   const char* chunks = std::getenv("PC_CHUNKS"); // print the state so many times over the run
