@@ -157,8 +157,6 @@ void LbmFluidModel::exchange(const dem::ParticleStateView& state, std::span<dem:
       tl += lubTorque[p];
       lubricationForceAbs_ += dem::norm(lubForce[p]);
       hydroForceAbs_ += dem::norm(fl);
-      lubricationForceZ_ += lubForce[p].z;
-      hydroForceZ_ += fl.z;
     }
     force[p] = fl * units_->forceToSi(1.0);
     torque[p] = tl * units_->torqueToSi(1.0);
@@ -275,8 +273,7 @@ std::vector<std::pair<std::string, double>> LbmFluidModel::diagnostics() const {
           {"lubrication_pairs_max", static_cast<double>(lubricationPairsMax_)},
           {"lubrication_pairs_mean", steps_ > 0 ? static_cast<double>(lubricationPairSteps_) / steps_ : 0.0},
           {"lubrication_min_gap_lu", lubricationMinGap_ < 1e29 ? lubricationMinGap_ : -1.0},
-          {"lubrication_force_share", hydroForceAbs_ > 0.0 ? lubricationForceAbs_ / hydroForceAbs_ : 0.0},
-          {"lubrication_drag_share", hydroForceZ_ != 0.0 ? lubricationForceZ_ / hydroForceZ_ : 0.0}};
+          {"lubrication_force_share", hydroForceAbs_ > 0.0 ? lubricationForceAbs_ / hydroForceAbs_ : 0.0}};
 }
 
 FieldSample LbmFluidModel::fieldSample(int stride) const {

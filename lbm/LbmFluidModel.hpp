@@ -123,8 +123,8 @@ public:
   // largest fluid speed seen at the health checks (as a Mach number), particle links, the change of the mean
   // fluid density from 1, the change of the fluid mass and the mass held by the refill ledger (both
   // as fractions of the initial fluid mass), and what the lubrication did (pairs, smallest gap, and
-  // its share of the hydrodynamic force over the run: sum |F_lub| / sum |F_hydro| over particles and
-  // steps, and sum F_lub,z / sum F_hydro,z, the share of the mean drag).
+  // its share of the hydrodynamic force over the run, sum |F_lub| / sum |F_hydro| over particles and
+  // steps; its share of the mean drag is zero by construction: the pair forces are equal and opposite).
   std::vector<std::pair<std::string, double>> diagnostics() const override;
   // The current fields on every stride-th node, SI (lbm/FieldSample.hpp), for views.
   FieldSample fieldSample(int stride) const;
@@ -151,9 +151,9 @@ private:
   long long lubricationPairsMax_ = 0;                     // most pairs inside a cut-off in one step
   long long lubricationPairSteps_ = 0;                    // sum over steps of the pairs
   double lubricationMinGap_ = 1e30;                       // smallest gap seen, lu
-  // Sums over particles and steps of |F_lub|, |F_lattice + F_lub|, F_lub,z and (F_lattice + F_lub)_z
-  // (lattice units): the lubrication's share of the hydrodynamic force (diagnostics()).
-  double lubricationForceAbs_ = 0.0, hydroForceAbs_ = 0.0, lubricationForceZ_ = 0.0, hydroForceZ_ = 0.0;
+  // Sums over particles and steps of |F_lub| and |F_lattice + F_lub| (lattice units): the
+  // lubrication's share of the hydrodynamic force (diagnostics()).
+  double lubricationForceAbs_ = 0.0, hydroForceAbs_ = 0.0;
 };
 
 } // namespace lbm

@@ -37,6 +37,26 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   const CellParameters cell;
   const FlowPoint flow = flowPointFor(cell, reynolds);
   const dem::Packing packing = cellPacking(cell);
+  { // Near-contact pairs of the initial packing (issue 12: where the contact network comes from).
+    const dem::Vec3 l = packing.box.size();
+    int counts[4] = {0, 0, 0, 0};
+    const double limits[4] = {0.0, 0.01, 2.0 / 3.0 / resolution, 0.1}; // gap / d; 2/3 lu: lubrication cut-off
+    for (std::size_t i = 0; i < packing.size(); ++i)
+      for (std::size_t j = i + 1; j < packing.size(); ++j) {
+        dem::Vec3 r = packing.centre[j] - packing.centre[i];
+        for (int a = 0; a < 3; ++a)
+          r[a] -= l[a] * std::round(r[a] / l[a]);
+        const double gap = (dem::norm(r) - packing.radius[i] - packing.radius[j]) / cell.diameter;
+        for (int k = 0; k < 4; ++k)
+          counts[k] += gap <= limits[k] ? 1 : 0;
+      }
+    const double np = static_cast<double>(packing.size());
+    std::printf(
+        "  packing: %zu spheres, pairs per sphere (2 N_pairs / N) with gap/d <= 0: %.3f, <= 0.01: %.3f, <= "
+        "%.4f (2/3 lu): %.3f, <= 0.1: %.3f\n",
+        packing.size(), 2.0 * counts[0] / np, 2.0 * counts[1] / np, limits[2], 2.0 * counts[2] / np,
+        2.0 * counts[3] / np);
+  }
   dem::Scene scene = cellScene(cell, packing);
   LbmSettings settings;
   settings.averageForceOverTwoSteps = averageForce;
@@ -113,15 +133,15 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   std::printf("protected %d: %s, tau %.4f, %g cells/d: %g steps, stopped %d (%s), max Mach %.4f, mass change "
               "%.2e (max %.2e), "
               "ledger %.2e, bounce-back shift %.2e, lubrication pairs max %g (mean %g, min gap %.3g lu), "
-              "lubrication share of |F| %.4f, of F_z %.4f, develop steps %g, F/W %.4f\n",
+              "lubrication share of |F| %.4f, develop steps %g, F/W %.4f\n",
               averageForce, lbm::toString(config.options.collision).c_str(), r.diagnostics["tau"],
               r.diagnostics["cells_per_diameter"], r.diagnostics["lbm_steps"], r.stopped, r.message.c_str(),
               r.diagnostics["mach_max_sampled"], r.diagnostics["mass_change_fraction"],
               r.diagnostics["mass_change_max_fraction"], r.diagnostics["mass_ledger_fraction"],
               r.diagnostics["bounce_back_mass_shift_fraction"], r.diagnostics["lubrication_pairs_max"],
               r.diagnostics["lubrication_pairs_mean"], r.diagnostics["lubrication_min_gap_lu"],
-              r.diagnostics["lubrication_force_share"], r.diagnostics["lubrication_drag_share"],
-              r.diagnostics["develop_flow_steps"], r.forceOverWeight);
+              r.diagnostics["lubrication_force_share"], r.diagnostics["develop_flow_steps"],
+              r.forceOverWeight);
   return r;
 }
 
