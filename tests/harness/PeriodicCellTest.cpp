@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,26 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   const CellParameters cell;
   const FlowPoint flow = flowPointFor(cell, reynolds);
   const dem::Packing packing = cellPacking(cell);
+  { // Near-contact pairs of the initial packing (issue 12: where the contact network comes from).
+    const dem::Vec3 l = packing.box.size();
+    int counts[4] = {0, 0, 0, 0};
+    const double limits[4] = {0.0, 0.01, 2.0 / 3.0 / resolution, 0.1}; // gap / d; 2/3 lu: lubrication cut-off
+    for (std::size_t i = 0; i < packing.size(); ++i)
+      for (std::size_t j = i + 1; j < packing.size(); ++j) {
+        dem::Vec3 r = packing.centre[j] - packing.centre[i];
+        for (int a = 0; a < 3; ++a)
+          r[a] -= l[a] * std::round(r[a] / l[a]);
+        const double gap = (dem::norm(r) - packing.radius[i] - packing.radius[j]) / cell.diameter;
+        for (int k = 0; k < 4; ++k)
+          counts[k] += gap <= limits[k] ? 1 : 0;
+      }
+    const double np = static_cast<double>(packing.size());
+    std::printf(
+        "  packing: %zu spheres, pairs per sphere (2 N_pairs / N) with gap/d <= 0: %.3f, <= 0.01: %.3f, <= "
+        "%.4f (2/3 lu): %.3f, <= 0.1: %.3f\n",
+        packing.size(), 2.0 * counts[0] / np, 2.0 * counts[1] / np, limits[2], 2.0 * counts[2] / np,
+        2.0 * counts[3] / np);
+  }
   dem::Scene scene = cellScene(cell, packing);
   LbmSettings settings;
   settings.averageForceOverTwoSteps = averageForce;
@@ -66,8 +87,39 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   dem::Simulation sim(scene, {});
   sim.setFluidModel(std::move(model));
   CellRun r;
+  const double gravityZ = scene.effects.gravity ? scene.effects.gravity->acceleration.z : 0.0;
+  // The state of the packing (issue 12, is the cell jammed and why): Z, the mean |contact force z|
+  // per particle over the buoyant weight W, the largest overlap; the fluid force z per particle
+  // (mean and standard deviation over the particles, / W) and the particles' rms speed over the
+  // nominal superficial slip U_s.
+  const auto printState = [&](const char* when) {
+    const std::size_t np = sim.velocities().size();
+    const double w = cell.buoyantWeight(), nd = static_cast<double>(np);
+    double share = 0.0, fMean = 0.0, fSq = 0.0, vSq = 0.0;
+    const auto total = sim.forces();
+    const auto ext = sim.externalForce();
+    const auto m = sim.masses();
+    const auto v = sim.velocities();
+    for (std::size_t i = 0; i < np; ++i) {
+      share += std::fabs(total[i].z - m[i] * gravityZ - ext[i].z) / (nd * w);
+      fMean += ext[i].z / (nd * w);
+      fSq += ext[i].z * ext[i].z / (nd * w * w);
+      vSq += dem::dot(v[i], v[i]) / nd;
+    }
+    std::printf(
+        "  %s: t %.4g s, Z %.3f, contact |F_z|/W %.3f, max overlap/R %.2e, fluid F_z/W mean %.3f std %.3f, "
+        "rms |v|/U_s %.3f\n",
+        when, sim.time(), 2.0 * static_cast<double>(sim.contactCount()) / nd, share, sim.maxOverlapFraction(),
+        fMean, std::sqrt(std::max(0.0, fSq - fMean * fMean)), std::sqrt(vSq) / flow.superficialSlip);
+  };
+  printState("start");
+  const char* chunks = std::getenv("PC_CHUNKS"); // print the state so many times over the run
+  const int parts = chunks ? std::max(1, std::atoi(chunks)) : 1;
   try {
-    sim.runFor(dt * (static_cast<double>(lbmSteps) - 0.5));
+    for (int k = 1; k <= parts; ++k) {
+      sim.runFor(dt * (static_cast<double>(lbmSteps) / parts - (k == parts ? 0.5 : 0.0)));
+      printState("chunk");
+    }
   } catch (const lbm::DivergenceError& e) {
     r.stopped = true;
     r.message = e.what();
@@ -80,12 +132,15 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   r.forceOverWeight = fz / (cell.buoyantWeight() * static_cast<double>(packing.size()));
   std::printf("protected %d: %s, tau %.4f, %g cells/d: %g steps, stopped %d (%s), max Mach %.4f, mass change "
               "%.2e (max %.2e), "
-              "ledger %.2e, bounce-back shift %.2e, lubrication pairs max %g, F/W %.4f\n",
+              "ledger %.2e, bounce-back shift %.2e, lubrication pairs max %g (mean %g, min gap %.3g lu), "
+              "lubrication share of |F| %.4f, develop steps %g, F/W %.4f\n",
               averageForce, lbm::toString(config.options.collision).c_str(), r.diagnostics["tau"],
               r.diagnostics["cells_per_diameter"], r.diagnostics["lbm_steps"], r.stopped, r.message.c_str(),
               r.diagnostics["mach_max_sampled"], r.diagnostics["mass_change_fraction"],
               r.diagnostics["mass_change_max_fraction"], r.diagnostics["mass_ledger_fraction"],
               r.diagnostics["bounce_back_mass_shift_fraction"], r.diagnostics["lubrication_pairs_max"],
+              r.diagnostics["lubrication_pairs_mean"], r.diagnostics["lubrication_min_gap_lu"],
+              r.diagnostics["lubrication_force_share"], r.diagnostics["develop_flow_steps"],
               r.forceOverWeight);
   return r;
 }
@@ -112,7 +167,8 @@ TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndLubrication) {
 // each Re of the suite (minutes each; not in ctest). PC_SUITE=1: the suite's settings (1 % density
 // budget, developed start) instead of this file's hardest ones; PC_STEPS: coupled LBM steps; PC_N:
 // cells per diameter (12); PC_COLLISION=trt|bgk|regularised: that operator at every Re; PC_DENSITY:
-// the density-variation budget of lbm::LbmSettings (sets the lattice slip and so tau).
+// the density-variation budget of lbm::LbmSettings (sets the lattice slip and so tau); PC_CHUNKS: print
+// the coordination number, contact load share and largest overlap so many times over the run.
 //   PC_RE=1 build/release/tests/harness/harness_validation_tests --gtest_also_run_disabled_tests
 //     --gtest_filter='PeriodicCellLbm.DISABLED_At12*'
 TEST(PeriodicCellLbm, DISABLED_At12CellsPerDiameterWithoutDamping) {
