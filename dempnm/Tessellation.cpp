@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -245,20 +246,43 @@ Attempt build(const dem::Packing& packing, const std::array<FaceKind, 6>& kinds,
     ownedCells.push_back(c);
   }
 
-  // Margin check: every owned pore's power sphere (plus the largest radius) inside the ghost layer.
-  for (std::size_t i = 0; i < t.pores.size() && at.marginSufficient; ++i) {
+  // Margin check: no site left out of the ghost layer may conflict with an owned pore's power
+  // sphere (centre c, power radius rho^2), i.e. |p - c|^2 - r^2 >= rho^2 for every omitted image p.
+  // Fast path: the sphere grown by the largest radius lies inside the layer. Otherwise a bound that
+  // uses where the particles are: an omitted image of particle i lies beyond the layer along some
+  // periodic axis a (at least d_a from c) and shares i's coordinates on the non-periodic axes, so
+  // |p - c|^2 >= min_a d_a^2 + q_i with q_i the squared distance from c on those axes. This keeps
+  // the layer thin where the pores are large only away from the particles (the freeboard under an
+  // outlet face), instead of widening it to the size of those pores.
+  for (std::size_t i = 0; i < t.pores.size(); ++i) {
     Vec3 centre;
     double rho2 = 0.0;
     if (!powerCentre(t, t.pores[i], centre, rho2))
       continue;
     const double reach = std::sqrt(std::max(rho2, 0.0) + rMax * rMax);
+    double dMin = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a)
-      if (packing.periodic[a] &&
-          (centre[a] - reach < box.lo[a] - margin || centre[a] + reach > box.hi[a] + margin))
-        at.marginSufficient = false;
+      if (packing.periodic[a])
+        dMin = std::min({dMin, centre[a] - (box.lo[a] - margin), box.hi[a] + margin - centre[a]});
+    if (dMin >= reach)
+      continue;
+    if (!(dMin > 0.0)) {
+      at.marginSufficient = false;
+      return at;
+    }
+    double worst = std::numeric_limits<double>::infinity(); // min_i q_i - r_i^2
+    for (std::size_t j = 0; j < n; ++j) {
+      double q = 0.0;
+      for (int a = 0; a < 3; ++a)
+        if (!packing.periodic[a])
+          q += (wrapped[j][a] - centre[a]) * (wrapped[j][a] - centre[a]);
+      worst = std::min(worst, q - packing.radius[j] * packing.radius[j]);
+    }
+    if (dMin * dMin + worst < rho2) {
+      at.marginSufficient = false;
+      return at;
+    }
   }
-  if (!at.marginSufficient)
-    return at;
 
   // Throats.
   t.throats.reserve(2 * t.pores.size() + 16);
@@ -296,6 +320,10 @@ Attempt build(const dem::Packing& packing, const std::array<FaceKind, 6>& kinds,
       t.throats.push_back(th);
     }
   }
+  // A neighbour across an owned cell's facet that has no owned image is a cell of the truncated
+  // layer only (its fourth site was left out): the layer is too thin for that throat.
+  if (t.unmatchedFacets > 0 && (packing.periodic[0] || packing.periodic[1] || packing.periodic[2]))
+    at.marginSufficient = false;
   return at;
 }
 

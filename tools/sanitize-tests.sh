@@ -11,7 +11,7 @@ stage() { echo "sanitize: $1: $(($(date +%s) - $2)) s" >&2; }
 t1=$(date +%s)
 cmake --preset sanitize
 cmake --build --preset sanitize --target porebench dem_packing_tests dem_contact_tests dem_system_tests \
-  pnm_test pnm_fluid_model_test pnm_boundary_drag_test pnm_flux_inlet_test pnm_laws_test pnm_merge_test pnm_speed_test pnm_yade_test \
+  pnm_test pnm_fluid_model_test pnm_boundary_drag_test pnm_flux_inlet_test pnm_laws_test pnm_merge_test pnm_speed_test pnm_yade_test pnm_ghost_layer_test \
   lbm_unit_tests lbm_inplace_tests lbm_mapping_incremental_tests reference_test umb_tetrahedron_test \
   metrics_test harness_tests harness_fuzz_tests
 # A unit-test executable missing from the list above would be skipped silently (CMake registers it
