@@ -8,11 +8,17 @@
 //   ExpandedBedUmb.cpp          u_mb measured in simulation: a velocity ramp per powder, bubbling
 //                               onset by the porosity's temporal fluctuation.
 //   ExpandedBedAnalysis.*       the measurements on one state of the bed (pure functions).
+//   ExpandedBedFigures.cpp      the snapshot figures (paper Figs. 8 and 11) drawn from the CSVs.
 #pragma once
 
+#include "dem/Packing.hpp"
+#include "harness/OutputMesh.hpp"
 #include "harness/Suite.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace harness::expanded_bed {
@@ -49,5 +55,17 @@ SimulatedUmb simulateUmb(const UmbCase& c, bool quick, int threads);
 // own u_mb runs (Table 2 ones are the calibration set of the refit, Table 3 ones its judges).
 void addCorrelationPart(const SuiteContext& context, const std::vector<SimulatedUmb>& simulated,
                         SuiteResult& result);
+
+// The throats of a network view (harness/OutputNetwork.hpp) as CSV: one row per throat, its
+// segment (the far pore as its periodic image) and |q| / A_f, header x0_m,...,z1_m,velocity_m_s.
+void writeThroatCsv(const std::filesystem::path& file, const LineMesh& mesh);
+
+// A figure of snapshot panels (label, CSV) drawn by harness/plots/expanded_bed_snapshots.py:
+// kind "particles" (CSV of writeParticlesCsv) or "throats" (CSV of writeThroatCsv). The spec is
+// kept as outDir/plot-data/<name>.json; when it cannot be drawn the Plot says why.
+Plot snapshotFigure(const std::filesystem::path& outDir, const std::string& name, const std::string& kind,
+                    const std::string& title,
+                    const std::vector<std::pair<std::string, std::filesystem::path>>& panels,
+                    const dem::Box& box, const std::string& caption);
 
 } // namespace harness::expanded_bed

@@ -20,6 +20,9 @@
 #include "dempnm/PnmFluidModel.hpp"
 #include "harness/Builder.hpp"
 #include "harness/Output.hpp"
+#include "harness/OutputContacts.hpp"
+#include "harness/OutputNetwork.hpp"
+#include "harness/OutputParticles.hpp"
 #include "harness/Plot.hpp"
 #include "harness/Progress.hpp"
 #include "harness/suites/CaseFiles.hpp"
@@ -34,6 +37,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -61,15 +65,18 @@ std::string partsToRun(bool quick) {
 }
 
 // The powders of the u_mb ramps: quick, Table 2 cases 1 and 5 (the Table 1 beads at two Hamaker
-// constants); full, all 14 of Table 2 and the 10 of Table 3 (reference: its u_mb,sim column).
+// constants, the refit's calibration set) and Table 3 cases 5 and 9 (its judges: the two Table 3
+// powders of d_p >= 95 um, whose Rayleigh step d_p sqrt(rho_p) is within 2 % and 25 % of the Table 1
+// beads', so each ramp costs about what a Table 2 one does; u_mb,sim 2.02 and 1.14 cm/s); full, all
+// 14 of Table 2 and the 10 of Table 3 (reference: its u_mb,sim column).
 std::vector<eb::UmbCase> umbCases(bool quick) {
   namespace uc = reference::umb_correlation;
   std::vector<eb::UmbCase> cases;
   for (const auto& r : uc::kTable2)
     if (!quick || r.caseNo == 1 || r.caseNo == 5)
       cases.push_back({2, r.caseNo, r.hamaker, r.diameter, r.density, r.umb, r.epsMb});
-  if (!quick)
-    for (const auto& r : uc::kTable3)
+  for (const auto& r : uc::kTable3)
+    if (!quick || r.caseNo == 5 || r.caseNo == 9)
       cases.push_back({3, r.caseNo, r.hamaker, r.diameter, r.density, r.umbSimulated, r.epsMb});
   return cases;
 }
@@ -183,6 +190,10 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   std::vector<Sample> samples;
   std::vector<Snapshot> snapshots;
   double nextSnapshot = 0.0;
+  // ParaView views of each snapshot (harness/Output*.hpp): particles, pore network, force chains.
+  ParticleResultWriter particleViews(dataDir, scene.scene);
+  NetworkViewSeries networkViews(dataDir, "network");
+  ContactViewSeries contactViews(dataDir, "contacts");
   auto record = [&](const dem::Simulation& s) {
     const double t = s.time() - t0;
     const dem::Packing p = s.packing();
@@ -231,6 +242,12 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
       rows.push_back({p.centre[c.i].x, p.centre[c.i].y, p.centre[c.i].z, p.centre[c.j].x, p.centre[c.j].y,
                       p.centre[c.j].z, c.force});
     writeCsv(dataDir / ("force-chains-" + tag + ".csv"), "x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,force_n", rows);
+    writeParticlesCsv(dataDir / ("particles-" + tag + ".csv"), s);
+    const LineMesh mesh = networkMesh(network, p.box, p.periodic, 2);
+    eb::writeThroatCsv(dataDir / ("throats-" + tag + ".csv"), mesh);
+    particleViews.sample(s);
+    networkViews.add(t, network, p.box, p.periodic, 2);
+    contactViews.add(s);
     snapshots.push_back(std::move(snap));
   };
   record(*sim);
@@ -248,6 +265,9 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
     }
     progress.finish();
   }
+  particleViews.finish();
+  networkViews.finish();
+  contactViews.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
   {
@@ -497,6 +517,27 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
     out.plots.push_back(makePlot(spec, context.outDir));
   }
 
+  // Figs. 8 and 11: particle snapshots and throats coloured by velocity, drawn from the CSVs.
+  auto panels = [&](const std::string& prefix, const std::vector<double>& instants) {
+    std::vector<std::pair<std::string, fs::path>> v;
+    for (double ti : instants)
+      if (const Snapshot* sn = snapAt(ti))
+        v.emplace_back("t = " + num(sn->t, 2) + " s", dataDir / (prefix + "t" + num(sn->t, 3) + ".csv"));
+    return v;
+  };
+  out.plots.push_back(eb::snapshotFigure(
+      context.outDir, "expanded-bed-snapshots", "particles", "Particle snapshots (paper Fig. 8)",
+      panels("particles-", {0.0, 0.1, 0.2, 0.5, 1.0}), box,
+      "Particles in the x-z plane (the 3 d_p periodic depth seen from the front), drawn to scale and "
+      "coloured "
+      "by speed (expanded-bed/particles-t*.csv; expanded-bed/result.xdmf for ParaView)."));
+  out.plots.push_back(eb::snapshotFigure(
+      context.outDir, "expanded-bed-throat-velocity", "throats", "Throat velocities (paper Fig. 11)",
+      panels("throats-", {0.0, 0.2, 1.0}), box,
+      "Each stick is a pore throat between two pore centres (x-z projection), coloured by the mean speed "
+      "q / A_f through its fluid area (log scale), for the network of the state at the prescribed flux "
+      "(expanded-bed/throats-t*.csv; expanded-bed/network.xdmf for ParaView)."));
+
   std::ostringstream md;
   md << "## The stable expanded bed (paper section 3.2, Table 1)\n\n"
      << "Scene `cases/" << file << "`: " << sim->size() << " glass beads of 96 um in a bed "
@@ -522,7 +563,9 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
        << " |\n";
   md << "\nThe data behind the figures is in `expanded-bed/` (series.csv, snapshots.csv, "
         "pore-pressure-t*.csv, "
-        "paths-t*.csv, force-chains-t*.csv); docs/expanded_bed.md explains each measurement.\n\n";
+        "paths-t*.csv, force-chains-t*.csv, particles-t*.csv, throats-t*.csv) and, for ParaView, "
+        "result.xdmf (particles), network.xdmf (pores and throats) and contacts.xdmf (force chains) at each "
+        "snapshot; docs/expanded_bed.md explains each measurement.\n\n";
   out.markdown += md.str();
 }
 

@@ -9,10 +9,13 @@
 //   compressed by a small overlap is 6 (periodic in x, y, z);
 // - Dijkstra and the paper's recursive depth-first search find the same shortest bottom-to-top
 //   path length on a small bed's pore graph (the cross-check the issue asks for);
-// - the quasi-static pore pressure of a fixed bed is linear in height (R^2 > 0.98).
+// - the quasi-static pore pressure of a fixed bed is linear in height (R^2 > 0.98);
+// - the snapshot figures (Figs. 8 and 11): the throat CSV holds one row per throat of the network
+//   view with |q| / A_f, and both figure kinds are drawn into a PNG from their CSVs.
 #include "dem/PackingGenerator.hpp"
 #include "dempnm/FlowNetwork.hpp"
 #include "harness/Json.hpp"
+#include "harness/OutputNetwork.hpp"
 #include "harness/suites/ExpandedBedAnalysis.hpp"
 #include "harness/suites/ExpandedBedParts.hpp"
 #include "reference/umb_correlation/umb_correlation.hpp"
@@ -159,6 +162,44 @@ TEST(ExpandedBed, FixedBedPressureIsLinearInHeight) {
   EXPECT_GT(pr.rSquared, 0.98);
   EXPECT_LT(pr.slope, 0.0);
   EXPECT_NEAR(net.superficialVelocity() / 0.015, 1.0, 1e-9);
+}
+
+TEST(ExpandedBed, SnapshotFiguresAreDrawnFromTheirCsvs) {
+  const fs::path dir = fs::temp_directory_path() / ("porebench_ebfig_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  dempnm::FlowNetwork net = smallBedNetwork(3);
+  net.solve(1.0);
+  const dem::Box box{{0, 0, 0}, {0.004, 0.004, 0.006}};
+  const harness::LineMesh mesh = harness::networkMesh(net, box, {true, true, false}, 2);
+  eb::writeThroatCsv(dir / "throats-t0.csv", mesh);
+  std::ifstream in(dir / "throats-t0.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,velocity_m_s");
+  std::size_t rows = 0, flowing = 0;
+  while (std::getline(in, line)) {
+    const double v = std::stod(line.substr(line.rfind(',') + 1));
+    EXPECT_TRUE(std::isfinite(v) && v >= 0.0) << line;
+    flowing += v > 0.0;
+    ++rows;
+  }
+  EXPECT_EQ(rows, mesh.lines.size());
+  EXPECT_GT(flowing, rows / 2);
+  {
+    std::ofstream p(dir / "particles-t0.csv");
+    p << "id,x,y,z,r,vx,vy,vz,fx,fy,fz\n0,0.001,0.002,0.001,0.0005,0,0,0.01,0,0,0\n"
+         "1,0.003,0.002,0.002,0.0005,0.002,0,-0.003,0,0,0\n";
+  }
+  const harness::Plot a = eb::snapshotFigure(dir, "fig8", "particles", "Fig. 8",
+                                             {{"t = 0 s", dir / "particles-t0.csv"}}, box, "particles");
+  const harness::Plot b = eb::snapshotFigure(dir, "fig11", "throats", "Fig. 11",
+                                             {{"t = 0 s", dir / "throats-t0.csv"}}, box, "throats");
+  ASSERT_FALSE(a.png.empty()) << a.caption;
+  ASSERT_FALSE(b.png.empty()) << b.caption;
+  EXPECT_GT(fs::file_size(dir / a.png), 1000u);
+  EXPECT_GT(fs::file_size(dir / b.png), 1000u);
+  fs::remove_all(dir);
 }
 
 } // namespace
