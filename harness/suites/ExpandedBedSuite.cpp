@@ -19,6 +19,7 @@
 #include "dempnm/FlowNetwork.hpp"
 #include "dempnm/PnmFluidModel.hpp"
 #include "harness/Builder.hpp"
+#include "harness/Interrupt.hpp"
 #include "harness/Output.hpp"
 #include "harness/OutputContacts.hpp"
 #include "harness/OutputNetwork.hpp"
@@ -120,8 +121,15 @@ public:
       runBed(context, out);
     std::vector<eb::SimulatedUmb> simulated;
     if (parts.find("umb") != std::string::npos)
-      for (const eb::UmbCase& c : umbCases(context.quick))
+      for (const eb::UmbCase& c : umbCases(context.quick)) {
+        if (interruptRequested()) {
+          out.partial += (out.partial.empty() ? "" : "; ") +
+                         std::string("u_mb ramps stopped by a signal after ") +
+                         std::to_string(simulated.size()) + " powders";
+          break;
+        }
         simulated.push_back(eb::simulateUmb(c, context.quick, context.threads));
+      }
     eb::addCorrelationPart(context, simulated, out);
     out.headline = expandedBedHeadline(out.cases);
     return out;
@@ -258,13 +266,22 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
     Progress progress("expanded-bed gas", n);
     for (std::size_t k = 1; k <= n; ++k) {
       sim->step();
-      if (k % every == 0 || k == n)
+      // SIGINT / SIGTERM: stop here and report what the run reached (the observations of later
+      // times are then "not evaluated").
+      const bool stop = (k & 255) == 0 && interruptRequested();
+      if (k % every == 0 || k == n || stop)
         record(*sim);
       if ((k & 255) == 0)
         progress.update(k, sim->time() - t0);
+      if (stop) {
+        out.partial = "stopped by signal " + std::to_string(interruptSignal()) +
+                      " at t = " + num(sim->time() - t0, 4) + " s of the " + num(duration, 3) + " s of gas";
+        break;
+      }
     }
     progress.finish();
   }
+  const double reached = sim->time() - t0; // the gas time simulated (duration unless interrupted)
   particleViews.finish();
   networkViews.finish();
   contactViews.finish();
@@ -296,10 +313,11 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   runCase.method = "pnm";
   runCase.params = {{"particles", double(sim->size())},
                     {"duration_s", duration},
+                    {"simulated_s", reached},
                     {"superficial_velocity_m_s", target},
                     {"time_step_s", sim->timeStep()}};
   runCase.metrics["wall_s"] = wall;
-  runCase.metrics["wall_s_per_simulated_s"] = wall / duration;
+  runCase.metrics["wall_s_per_simulated_s"] = wall / reached;
   for (const auto& [k, v] : sim->fluidModel()->diagnostics())
     runCase.metrics["pnm:" + k] = v;
   runCase.wall_s = wall;
@@ -358,7 +376,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
     observe("partial defluidisation 0.2-0.5 s", "not evaluated: the run ends before 0.5 s", std::nullopt,
             std::nullopt, 0.0);
   }
-  if (duration >= 0.99) {
+  if (reached >= 0.99) {
     // 0.005 in porosity: a tenth of the expansion the paper's Fig. 9 shows; 5 % in dP/(W/A).
     const auto ds = spread(window(0.5, 1.0, [](const Sample& s) { return s.porosity; }));
     observe("stable after 0.5 s: porosity",
@@ -372,7 +390,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   // Fig. 10.
   const Snapshot* p0 = snapAt(0.0);
   const Snapshot* p2 = snapAt(0.2);
-  const Snapshot* p10 = duration >= 0.99 ? snapAt(1.0) : nullptr;
+  const Snapshot* p10 = reached >= 0.99 ? snapAt(1.0) : nullptr;
   for (const Snapshot* p : {p0, p2, p10})
     if (p)
       observe("pore pressure linear in height at t = " + num(p->t, 2) + " s",
@@ -401,7 +419,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   if (q1 && p2)
     observe("tortuosity rises at 0.2 s", "tortuosity increases at 0.2 s (L_e(0.2) - L_e(0.1) > 0)",
             p2->tortuosity - q1->tortuosity, p2->tortuosity > q1->tortuosity, 0.0);
-  if (duration >= 0.99) {
+  if (reached >= 0.99) {
     std::vector<double> late;
     for (const auto& s : snapshots)
       if (s.t >= 0.7 - 1e-9)
@@ -429,7 +447,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
               "the coordination number decreases (min CN over 0-0.2 s - CN(0) < 0)", cnMin - s0->coordination,
               cnMin < s0->coordination, 0.0);
   }
-  if (duration >= 0.99) {
+  if (reached >= 0.99) {
     const auto d = spread(window(0.7, 1.0, [](const Sample& s) { return s.coordination; }));
     observe("stationary contact statistics",
             "stationary contact statistics at the end (CN max - min over 0.7-1 s < 0.2)", d, d && *d < 0.2,
@@ -544,9 +562,9 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
      << num(box.size().x / 96e-6, 3) << " d_p wide and 3 d_p thick (periodic front and rear, floor and side "
      << "walls), deposited under gravity for " << (scene.settling ? scene.settling->duration : 0.0)
      << " s with the gas off, then gas from the bottom at a prescribed superficial velocity of "
-     << target * 100 << " cm/s for " << duration << " s (dt = " << num(sim->timeStep(), 3)
+     << target * 100 << " cm/s for " << num(reached, 4) << " s (dt = " << num(sim->timeStep(), 3)
      << " s, 0.2 x the Rayleigh step). "
-     << "Wall time " << num(wall, 4) << " s (" << num(wall / duration, 4) << " s per simulated s, "
+     << "Wall time " << num(wall, 4) << " s (" << num(wall / reached, 4) << " s per simulated s, "
      << context.threads << " threads).\n\n"
      << "| t (s) | porosity | height (d_p) | dP/(W/A) | CN | mean F (N) | F lowest third (N) "
         "|\n|---|---|---|---|---|---|---|\n";
