@@ -217,7 +217,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
                meanForceBelow(p, contacts, box.lo.z + bed.height / 3.0),
                s.kineticEnergy()};
     samples.push_back(smp);
-    if (t + 1e-9 < nextSnapshot)
+    if (t + 0.5 * sampleEvery < nextSnapshot) // samples fall a round-off short of 0.1 s multiples
       return;
     nextSnapshot += snapshotEvery;
     dem::PermeabilityProblem problem;
