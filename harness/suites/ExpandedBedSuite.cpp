@@ -19,7 +19,11 @@
 #include "dempnm/FlowNetwork.hpp"
 #include "dempnm/PnmFluidModel.hpp"
 #include "harness/Builder.hpp"
+#include "harness/Interrupt.hpp"
 #include "harness/Output.hpp"
+#include "harness/OutputContacts.hpp"
+#include "harness/OutputNetwork.hpp"
+#include "harness/OutputParticles.hpp"
 #include "harness/Plot.hpp"
 #include "harness/Progress.hpp"
 #include "harness/suites/CaseFiles.hpp"
@@ -34,6 +38,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -62,6 +67,8 @@ std::string partsToRun(bool quick) {
 
 // The powders of the u_mb ramps: quick, Table 2 cases 1 and 5 (the Table 1 beads at two Hamaker
 // constants); full, all 14 of Table 2 and the 10 of Table 3 (reference: its u_mb,sim column).
+// Quick with Table 3 cases 5 and 9 as judges was tried (issue 17, session 3) and stopped with a
+// pressure-solver error in a ramp (docs/expanded_bed.md, open questions).
 std::vector<eb::UmbCase> umbCases(bool quick) {
   namespace uc = reference::umb_correlation;
   std::vector<eb::UmbCase> cases;
@@ -113,8 +120,15 @@ public:
       runBed(context, out);
     std::vector<eb::SimulatedUmb> simulated;
     if (parts.find("umb") != std::string::npos)
-      for (const eb::UmbCase& c : umbCases(context.quick))
+      for (const eb::UmbCase& c : umbCases(context.quick)) {
+        if (interruptRequested()) {
+          out.partial += (out.partial.empty() ? "" : "; ") +
+                         std::string("u_mb ramps stopped by a signal after ") +
+                         std::to_string(simulated.size()) + " powders";
+          break;
+        }
         simulated.push_back(eb::simulateUmb(c, context.quick, context.threads));
+      }
     eb::addCorrelationPart(context, simulated, out);
     out.headline = expandedBedHeadline(out.cases);
     return out;
@@ -183,6 +197,10 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   std::vector<Sample> samples;
   std::vector<Snapshot> snapshots;
   double nextSnapshot = 0.0;
+  // ParaView views of each snapshot (harness/Output*.hpp): particles, pore network, force chains.
+  ParticleResultWriter particleViews(dataDir, scene.scene);
+  NetworkViewSeries networkViews(dataDir, "network");
+  ContactViewSeries contactViews(dataDir, "contacts");
   auto record = [&](const dem::Simulation& s) {
     const double t = s.time() - t0;
     const dem::Packing p = s.packing();
@@ -198,7 +216,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
                meanForceBelow(p, contacts, box.lo.z + bed.height / 3.0),
                s.kineticEnergy()};
     samples.push_back(smp);
-    if (t + 1e-9 < nextSnapshot)
+    if (t + 0.5 * sampleEvery < nextSnapshot) // samples fall a round-off short of 0.1 s multiples
       return;
     nextSnapshot += snapshotEvery;
     dem::PermeabilityProblem problem;
@@ -231,6 +249,12 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
       rows.push_back({p.centre[c.i].x, p.centre[c.i].y, p.centre[c.i].z, p.centre[c.j].x, p.centre[c.j].y,
                       p.centre[c.j].z, c.force});
     writeCsv(dataDir / ("force-chains-" + tag + ".csv"), "x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,force_n", rows);
+    writeParticlesCsv(dataDir / ("particles-" + tag + ".csv"), s);
+    const LineMesh mesh = networkMesh(network, p.box, p.periodic, 2);
+    eb::writeThroatCsv(dataDir / ("throats-" + tag + ".csv"), mesh);
+    particleViews.sample(s);
+    networkViews.add(t, network, p.box, p.periodic, 2);
+    contactViews.add(s);
     snapshots.push_back(std::move(snap));
   };
   record(*sim);
@@ -241,13 +265,25 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
     Progress progress("expanded-bed gas", n);
     for (std::size_t k = 1; k <= n; ++k) {
       sim->step();
-      if (k % every == 0 || k == n)
+      // SIGINT / SIGTERM: stop here and report what the run reached (the observations of later
+      // times are then "not evaluated").
+      const bool stop = (k & 255) == 0 && interruptRequested();
+      if (k % every == 0 || k == n || stop)
         record(*sim);
       if ((k & 255) == 0)
         progress.update(k, sim->time() - t0);
+      if (stop) {
+        out.partial = "stopped by signal " + std::to_string(interruptSignal()) +
+                      " at t = " + num(sim->time() - t0, 4) + " s of the " + num(duration, 3) + " s of gas";
+        break;
+      }
     }
     progress.finish();
   }
+  const double reached = sim->time() - t0; // the gas time simulated (duration unless interrupted)
+  particleViews.finish();
+  networkViews.finish();
+  contactViews.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
   {
@@ -276,10 +312,11 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   runCase.method = "pnm";
   runCase.params = {{"particles", double(sim->size())},
                     {"duration_s", duration},
+                    {"simulated_s", reached},
                     {"superficial_velocity_m_s", target},
                     {"time_step_s", sim->timeStep()}};
   runCase.metrics["wall_s"] = wall;
-  runCase.metrics["wall_s_per_simulated_s"] = wall / duration;
+  runCase.metrics["wall_s_per_simulated_s"] = wall / reached;
   for (const auto& [k, v] : sim->fluidModel()->diagnostics())
     runCase.metrics["pnm:" + k] = v;
   runCase.wall_s = wall;
@@ -338,7 +375,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
     observe("partial defluidisation 0.2-0.5 s", "not evaluated: the run ends before 0.5 s", std::nullopt,
             std::nullopt, 0.0);
   }
-  if (duration >= 0.99) {
+  if (reached >= 0.99) {
     // 0.005 in porosity: a tenth of the expansion the paper's Fig. 9 shows; 5 % in dP/(W/A).
     const auto ds = spread(window(0.5, 1.0, [](const Sample& s) { return s.porosity; }));
     observe("stable after 0.5 s: porosity",
@@ -352,7 +389,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   // Fig. 10.
   const Snapshot* p0 = snapAt(0.0);
   const Snapshot* p2 = snapAt(0.2);
-  const Snapshot* p10 = duration >= 0.99 ? snapAt(1.0) : nullptr;
+  const Snapshot* p10 = reached >= 0.99 ? snapAt(1.0) : nullptr;
   for (const Snapshot* p : {p0, p2, p10})
     if (p)
       observe("pore pressure linear in height at t = " + num(p->t, 2) + " s",
@@ -381,7 +418,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   if (q1 && p2)
     observe("tortuosity rises at 0.2 s", "tortuosity increases at 0.2 s (L_e(0.2) - L_e(0.1) > 0)",
             p2->tortuosity - q1->tortuosity, p2->tortuosity > q1->tortuosity, 0.0);
-  if (duration >= 0.99) {
+  if (reached >= 0.99) {
     std::vector<double> late;
     for (const auto& s : snapshots)
       if (s.t >= 0.7 - 1e-9)
@@ -409,7 +446,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
               "the coordination number decreases (min CN over 0-0.2 s - CN(0) < 0)", cnMin - s0->coordination,
               cnMin < s0->coordination, 0.0);
   }
-  if (duration >= 0.99) {
+  if (reached >= 0.99) {
     const auto d = spread(window(0.7, 1.0, [](const Sample& s) { return s.coordination; }));
     observe("stationary contact statistics",
             "stationary contact statistics at the end (CN max - min over 0.7-1 s < 0.2)", d, d && *d < 0.2,
@@ -497,15 +534,36 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
     out.plots.push_back(makePlot(spec, context.outDir));
   }
 
+  // Figs. 8 and 11: particle snapshots and throats coloured by velocity, drawn from the CSVs.
+  auto panels = [&](const std::string& prefix, const std::vector<double>& instants) {
+    std::vector<std::pair<std::string, fs::path>> v;
+    for (double ti : instants)
+      if (const Snapshot* sn = snapAt(ti))
+        v.emplace_back("t = " + num(sn->t, 2) + " s", dataDir / (prefix + "t" + num(sn->t, 3) + ".csv"));
+    return v;
+  };
+  out.plots.push_back(eb::snapshotFigure(
+      context.outDir, "expanded-bed-snapshots", "particles", "Particle snapshots (paper Fig. 8)",
+      panels("particles-", {0.0, 0.1, 0.2, 0.5, 1.0}), box,
+      "Particles in the x-z plane (the 3 d_p periodic depth seen from the front), drawn to scale and "
+      "coloured "
+      "by speed (expanded-bed/particles-t*.csv; expanded-bed/result.xdmf for ParaView)."));
+  out.plots.push_back(eb::snapshotFigure(
+      context.outDir, "expanded-bed-throat-velocity", "throats", "Throat velocities (paper Fig. 11)",
+      panels("throats-", {0.0, 0.2, 1.0}), box,
+      "Each stick is a pore throat between two pore centres (x-z projection), coloured by the mean speed "
+      "q / A_f through its fluid area (log scale), for the network of the state at the prescribed flux "
+      "(expanded-bed/throats-t*.csv; expanded-bed/network.xdmf for ParaView)."));
+
   std::ostringstream md;
   md << "## The stable expanded bed (paper section 3.2, Table 1)\n\n"
      << "Scene `cases/" << file << "`: " << sim->size() << " glass beads of 96 um in a bed "
      << num(box.size().x / 96e-6, 3) << " d_p wide and 3 d_p thick (periodic front and rear, floor and side "
      << "walls), deposited under gravity for " << (scene.settling ? scene.settling->duration : 0.0)
      << " s with the gas off, then gas from the bottom at a prescribed superficial velocity of "
-     << target * 100 << " cm/s for " << duration << " s (dt = " << num(sim->timeStep(), 3)
+     << target * 100 << " cm/s for " << num(reached, 4) << " s (dt = " << num(sim->timeStep(), 3)
      << " s, 0.2 x the Rayleigh step). "
-     << "Wall time " << num(wall, 4) << " s (" << num(wall / duration, 4) << " s per simulated s, "
+     << "Wall time " << num(wall, 4) << " s (" << num(wall / reached, 4) << " s per simulated s, "
      << context.threads << " threads).\n\n"
      << "| t (s) | porosity | height (d_p) | dP/(W/A) | CN | mean F (N) | F lowest third (N) "
         "|\n|---|---|---|---|---|---|---|\n";
@@ -522,7 +580,9 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
        << " |\n";
   md << "\nThe data behind the figures is in `expanded-bed/` (series.csv, snapshots.csv, "
         "pore-pressure-t*.csv, "
-        "paths-t*.csv, force-chains-t*.csv); docs/expanded_bed.md explains each measurement.\n\n";
+        "paths-t*.csv, force-chains-t*.csv, particles-t*.csv, throats-t*.csv) and, for ParaView, "
+        "result.xdmf (particles), network.xdmf (pores and throats) and contacts.xdmf (force chains) at each "
+        "snapshot; docs/expanded_bed.md explains each measurement.\n\n";
   out.markdown += md.str();
 }
 
