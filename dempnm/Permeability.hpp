@@ -55,8 +55,10 @@ struct PnmOptions {
   double minThroatLengthFactor = 0.01;
   // Radius of the wall spheres as a multiple of the box diagonal (Chareyre 2012 "infinite" spheres).
   double wallRadiusFactor = 1.0e4;
-  // Initial ghost layer width for periodic axes, in mean diameters; widened automatically until
-  // every owned pore's power sphere lies inside the ghost layer.
+  // Initial ghost layer width for periodic axes, in mean diameters; widened automatically (x1.6)
+  // until no omitted image can conflict with an owned pore: a power sphere inside the layer, or a
+  // bound from where the particles lie on the non-periodic axes (dempnm/Tessellation.cpp), and no
+  // owned facet without its owned image.
   double ghostMarginDiameters = 2.0;
 };
 
