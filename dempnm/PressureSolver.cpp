@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -40,6 +41,58 @@ private:
   int saved_;
   bool active_;
 };
+
+// What makes the weighted graph Laplacian + diagonal not positive definite, for the error message: a
+// weight that is not finite or negative (a throat law out of its range), else an unknown whose
+// connected component holds no positive diagonal entry (no path to a fixed pressure), else the
+// unknown CHOLMOD stopped at (`unknown`, original numbering, -1 when unknown), with its degree.
+std::string matrixProblem(const std::vector<std::pair<int, int>>& pairs, const std::vector<double>& weight,
+                          const std::vector<double>& diagonal, int n, int unknown) {
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (!std::isfinite(weight[k]) || weight[k] < 0.0)
+      return "the weight of the pair (" + std::to_string(pairs[k].first) + ", " +
+             std::to_string(pairs[k].second) + ") is " + std::to_string(weight[k]) +
+             " (a throat conductance that is not finite or negative: the throat law is outside its range)";
+  for (int j = 0; j < n && !diagonal.empty(); ++j)
+    if (!std::isfinite(diagonal[j]) || diagonal[j] < 0.0)
+      return "the boundary term of unknown " + std::to_string(j) + " is " + std::to_string(diagonal[j]);
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j)
+    parent[j] = j;
+  auto root = [&](int j) {
+    while (parent[j] != j)
+      j = parent[j] = parent[parent[j]];
+    return j;
+  };
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (weight[k] > 0.0)
+      parent[root(pairs[k].first)] = root(pairs[k].second);
+  std::vector<char> anchored(static_cast<std::size_t>(n), 0);
+  for (int j = 0; j < n; ++j)
+    if (!diagonal.empty() && diagonal[j] > 0.0)
+      anchored[root(j)] = 1;
+  int floating = 0, first = -1;
+  for (int j = 0; j < n; ++j)
+    if (!anchored[root(j)]) {
+      ++floating;
+      first = first < 0 ? j : first;
+    }
+  if (floating > 0)
+    return std::to_string(floating) + " unknown(s), the first " + std::to_string(first) +
+           ", have no path of conducting throats to a fixed pressure (an isolated pore cluster: a throat "
+           "of zero conductance cuts it off, or no boundary pore is fixed)";
+  int degree = 0;
+  double smallest = INFINITY;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (pairs[k].first == unknown || pairs[k].second == unknown) {
+      ++degree;
+      smallest = std::min(smallest, weight[k]);
+    }
+  return "every pore has a path to a fixed pressure and every weight is finite and >= 0, so the matrix is "
+         "numerically singular at unknown " +
+         std::to_string(unknown) + " (" + std::to_string(degree) + " throats, smallest weight " +
+         std::to_string(smallest) + "): conductances spanning too many orders of magnitude";
+}
 
 } // namespace
 
@@ -146,23 +199,38 @@ void PressureSolver::factorize(const std::vector<double>& pairWeight,
                                const std::vector<double>& extraDiagonal) {
   Impl& m = *impl_;
   auto* v = static_cast<double*>(m.a->x);
-  for (int j = 0; j < n_; ++j)
-    v[m.diagPos[j]] = extraDiagonal.empty() ? 0.0 : extraDiagonal[j];
+  // A weight that is NaN or negative is refused before the factorisation: CHOLMOD's simplicial LDL'
+  // (small systems) accepts negative pivots and a NaN passes its checks, so the pressures would be
+  // wrong without an error (test PnmSolver.ANonPositiveDefiniteMatrixIsRefusedNamingItsCause).
+  bool outOfRange = false;
+  for (int j = 0; j < n_; ++j) {
+    const double d = extraDiagonal.empty() ? 0.0 : extraDiagonal[j];
+    outOfRange |= !(d >= 0.0 && d < INFINITY);
+    v[m.diagPos[j]] = d;
+  }
   for (std::size_t k = 0; k < m.pairs.size(); ++k) {
     const double w = pairWeight[k];
+    outOfRange |= !(w >= 0.0 && w < INFINITY);
     v[m.pairPos[k]] = -w;
     v[m.diagPos[m.pairs[k].first]] += w;
     v[m.diagPos[m.pairs[k].second]] += w;
   }
+  if (outOfRange)
+    throw std::runtime_error("pnm pressure solver: " +
+                             matrixProblem(m.pairs, pairWeight, extraDiagonal, n_, -1));
   {
     const SerialWhenOneThread serial;
     cholmod_factorize(m.a, m.l, &m.common);
   }
-  if (m.common.status == CHOLMOD_NOT_POSDEF || m.common.status < CHOLMOD_OK)
+  if (m.common.status == CHOLMOD_NOT_POSDEF || m.common.status < CHOLMOD_OK) {
+    const auto* perm = static_cast<const int*>(m.l->Perm);
+    const long minor = static_cast<long>(m.l->minor);
+    const int unknown = perm && minor >= 0 && minor < n_ ? perm[minor] : -1;
     throw std::runtime_error("pnm pressure solver: the pressure matrix is not positive definite (CHOLMOD "
                              "status " +
-                             std::to_string(m.common.status) + ", column " + std::to_string(m.l->minor) +
-                             "); a pore has no path to a fixed pressure");
+                             std::to_string(m.common.status) + ", column " + std::to_string(minor) + "); " +
+                             matrixProblem(m.pairs, pairWeight, extraDiagonal, n_, unknown));
+  }
 }
 
 void PressureSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {

@@ -86,6 +86,35 @@ TEST(PnmSolver, NestedDissectionIsAPermutationAndMatchesMetis) {
       << nd.factorNonzeros() << " vs METIS " << metis.factorNonzeros();
 }
 
+// A matrix that is not positive definite is refused with what makes it so (PressureSolver.cpp,
+// matrixProblem): the message names the cause the expanded-bed u_mb ramps need to tell apart.
+std::string factorError(const std::vector<double>& weight, const std::vector<double>& diagonal) {
+  // Two chains 0-1 and 2-3; only unknown 0 is tied to a fixed pressure unless `diagonal` says more.
+  dempnm::PressureSolver s;
+  s.setPattern(4, {{0, 1}, {2, 3}});
+  try {
+    s.factorize(weight, diagonal);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(PnmSolver, ANonPositiveDefiniteMatrixIsRefusedNamingItsCause) {
+  EXPECT_EQ(factorError({1.0, 1.0}, {1.0, 0.0, 1.0, 0.0}), "no error");
+  const std::string floating = factorError({1.0, 1.0}, {1.0, 0.0, 0.0, 0.0});
+  EXPECT_NE(
+      floating.find("2 unknown(s), the first 2, have no path of conducting throats to a fixed pressure"),
+      std::string::npos)
+      << floating;
+  const std::string cut = factorError({0.0, 1.0}, {1.0, 0.0, 1.0, 0.0});
+  EXPECT_NE(cut.find("1 unknown(s), the first 1, have no path"), std::string::npos) << cut;
+  const std::string nan = factorError({NAN, 1.0}, {1.0, 0.0, 1.0, 0.0});
+  EXPECT_NE(nan.find("the weight of the pair (0, 1) is nan"), std::string::npos) << nan;
+  const std::string negative = factorError({1.0, 1.0}, {1.0, 0.0, -2.0, 0.0});
+  EXPECT_NE(negative.find("the boundary term of unknown 2 is -2"), std::string::npos) << negative;
+}
+
 // --- kernels against closed forms -------------------------------------------------------------
 
 TEST(PnmKernels, SolidAngleOfOctantAndRegularTetrahedron) {
