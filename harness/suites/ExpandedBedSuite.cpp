@@ -27,6 +27,7 @@
 #include "harness/Plot.hpp"
 #include "harness/Progress.hpp"
 #include "harness/suites/CaseFiles.hpp"
+#include "harness/suites/EnvKnobs.hpp"
 #include "harness/suites/ExpandedBedAnalysis.hpp"
 #include "harness/suites/ExpandedBedParts.hpp"
 #include "harness/suites/Headlines.hpp"
@@ -66,17 +67,31 @@ std::string partsToRun(bool quick) {
 }
 
 // The powders of the u_mb ramps: quick, Table 2 cases 1 and 5 (the Table 1 beads at two Hamaker
-// constants); full, all 14 of Table 2 and the 10 of Table 3 (reference: its u_mb,sim column).
-// Quick with Table 3 cases 5 and 9 as judges was tried (issue 17, session 3) and stopped with a
-// pressure-solver error in a ramp (docs/expanded_bed.md, open questions).
+// constants) to refit alpha and beta on, Table 3 cases 5 and 9 (the two Table 3 powders of
+// d_p >= 95 um) to judge the refit on; full, all 14 of Table 2 and the 10 of Table 3 (reference: its
+// u_mb,sim column).
+// EXPANDED_BED_UMB_TABLE2=1,5 and EXPANDED_BED_UMB_TABLE3=5,9 (developer knobs, EnvKnobs.hpp)
+// replace the plan's case numbers of each table; an empty list is written as 0.
 std::vector<eb::UmbCase> umbCases(bool quick) {
   namespace uc = reference::umb_correlation;
+  std::vector<double> all2, all3;
+  for (const auto& r : uc::kTable2)
+    all2.push_back(r.caseNo);
+  for (const auto& r : uc::kTable3)
+    all3.push_back(r.caseNo);
+  const std::vector<double> pick2 =
+      envList("EXPANDED_BED_UMB_TABLE2", quick ? std::vector<double>{1, 5} : all2);
+  const std::vector<double> pick3 =
+      envList("EXPANDED_BED_UMB_TABLE3", quick ? std::vector<double>{5, 9} : all3);
+  auto picked = [](const std::vector<double>& pick, int caseNo) {
+    return std::find(pick.begin(), pick.end(), static_cast<double>(caseNo)) != pick.end();
+  };
   std::vector<eb::UmbCase> cases;
   for (const auto& r : uc::kTable2)
-    if (!quick || r.caseNo == 1 || r.caseNo == 5)
+    if (picked(pick2, r.caseNo))
       cases.push_back({2, r.caseNo, r.hamaker, r.diameter, r.density, r.umb, r.epsMb});
-  if (!quick)
-    for (const auto& r : uc::kTable3)
+  for (const auto& r : uc::kTable3)
+    if (picked(pick3, r.caseNo))
       cases.push_back({3, r.caseNo, r.hamaker, r.diameter, r.density, r.umbSimulated, r.epsMb});
   return cases;
 }
