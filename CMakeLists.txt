@@ -51,12 +51,6 @@ if(POREBENCH_SANITIZE)
   target_link_options(porebench_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE POREBENCH_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT POREBENCH_GIT_SHA)
-  set(POREBENCH_GIT_SHA "unknown")
-endif()
-
 enable_testing()
 add_subdirectory(dem)
 add_subdirectory(dempnm)

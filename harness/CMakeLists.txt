@@ -46,9 +46,18 @@ target_link_libraries(porebench_harness
   PUBLIC porebench_dem porebench_pnm porebench_lbm toml11::toml11 fmt::fmt nlohmann_json::nlohmann_json ${HDF5_LIBRARIES}
   PRIVATE porebench_options)
 target_compile_definitions(porebench_harness PRIVATE
-  POREBENCH_GIT_SHA="${POREBENCH_GIT_SHA}"
   POREBENCH_VERSION="${PROJECT_VERSION}"
   POREBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The commit a binary was built from, regenerated at every build (cmake/GitSha.cmake).
+set(porebench_git_sha_source ${CMAKE_CURRENT_BINARY_DIR}/generated/GitSha.cpp)
+add_custom_target(porebench_git_sha
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${porebench_git_sha_source}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitSha.cmake
+  BYPRODUCTS ${porebench_git_sha_source}
+  COMMENT "git sha of the build")
+target_sources(porebench_harness PRIVATE ${porebench_git_sha_source})
+add_dependencies(porebench_harness porebench_git_sha)
 
 add_executable(porebench main.cpp)
 target_link_libraries(porebench PRIVATE porebench_harness porebench_options CLI11::CLI11)

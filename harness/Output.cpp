@@ -103,8 +103,9 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
 std::string porebenchVersion() {
   return POREBENCH_VERSION;
 }
+std::string buildGitSha(); // generated at build time: cmake/GitSha.cmake
 std::string gitSha() {
-  return POREBENCH_GIT_SHA;
+  return buildGitSha();
 }
 fs::path sourceDir() {
   return POREBENCH_SOURCE_DIR;

@@ -2,7 +2,8 @@
 // - Atomic writes: every file is written under a temporary name in the same folder and renamed
 //   when complete, so a killed run never leaves a truncated file that looks whole.
 // - summary.json: the design.md schema, built from harness::CaseResult rows; round-trips.
-// - Build provenance (version, git sha from CMake's POREBENCH_GIT_SHA) and process figures
+// - Build provenance (version; git sha of the commit built, regenerated at every build by
+//   cmake/GitSha.cmake, "-dirty" for uncommitted changes to tracked files) and process figures
 //   (wall, CPU, peak RSS) for the summary rows.
 #pragma once
 
