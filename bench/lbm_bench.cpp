@@ -29,7 +29,11 @@
 // It shows what moving particles cost on top of the bare lattice of BM_Lbm. POREBENCH_LBM_KERNEL=<n>
 // runs it with another kernel (the numbers of BM_LbmKernel), e.g. 3 for the two-lattice SplitPrefetch;
 // POREBENCH_LBM_MAPPING=surface|shell|full picks the re-mapping scheme (lbm::MappingScheme; surface is
-// the default), POREBENCH_LBM_PRECISION=double|float|single the storage.
+// the default), POREBENCH_LBM_PRECISION=double|float|single the storage, POREBENCH_LBM_COUPLED=previous
+// the previous coupled kernels (Solver::setFastCoupling(false)) for old/new in one run. Per sub-stage
+// of the step (lbm/StageProfile.hpp: geometry, cover_refill, ledger, bounce_particles, force_sum,
+// bounce_walls, sweep): ms_<stage> (wall) and ms_<stage>_cpu (process CPU, all threads) per step,
+// step_ms_cpu, and coupled_over_sweep_cpu = step CPU / sweep CPU (the target figure).
 //
 // The machine is shared: besides the wall-clock counters (the contract) every benchmark reports
 // *_cpu counters computed from the process CPU time divided by the thread count, the rate the
@@ -203,6 +207,8 @@ void BM_LbmMovingParticles(benchmark::State& state) {
                             : (m == "shell" ? lbm::MappingScheme::Shell : lbm::MappingScheme::Surface);
   }
   auto solver = lbm::Solver::create(c);
+  if (const char* e = std::getenv("POREBENCH_LBM_COUPLED")) // comparisons only: previous, fast
+    solver->setFastCoupling(std::string(e) != "previous");
   solver->geometry().buildWallLinks();
   solver->setRemapEachStep(true);
   solver->setBodyForce({0.0, 0.0, 1e-5});
@@ -225,18 +231,38 @@ void BM_LbmMovingParticles(benchmark::State& state) {
   place();
   solver->mapParticles();
   solver->step();
+  solver->stageProfile().enable(true);
   const auto before = solver->componentSeconds();
-  double seconds = 0.0;
+  const auto stagesBefore = solver->stageProfile().times();
+  double seconds = 0.0, cpuSeconds = 0.0;
   for (auto _ : state) {
     place();
-    const dem::Stopwatch step(dem::Stopwatch::Clocks::Wall);
+    const dem::Stopwatch step;
     solver->step();
     seconds += step.wallSeconds();
+    cpuSeconds += step.cpuSeconds();
   }
   const auto after = solver->componentSeconds();
-  state.counters["MLUPS"] = double(n) * n * n * double(state.iterations()) / seconds / 1e6;
+  const auto stagesAfter = solver->stageProfile().times();
+  const double steps = double(state.iterations());
+  state.counters["MLUPS"] = double(n) * n * n * steps / seconds / 1e6;
   for (std::size_t k = 0; k < after.size(); ++k)
     state.counters["share_" + after[k].first] = (after[k].second - before[k].second) / seconds;
+  // Per sub-stage (StageProfile.hpp): ms per step, wall and process CPU (all threads), and the
+  // coupled step over the sweep in CPU time (coupled_over_sweep_cpu, the target figure).
+  double sweepCpu = 0.0;
+  for (std::size_t k = 0; k < stagesAfter.size(); ++k) {
+    const auto& [name, t] = stagesAfter[k];
+    const double wall = t.wall - stagesBefore[k].second.wall, cpu = t.cpu - stagesBefore[k].second.cpu;
+    if (name == "halo" || name == "open")
+      continue;
+    state.counters["ms_" + name] = 1e3 * wall / steps;
+    state.counters["ms_" + name + "_cpu"] = 1e3 * cpu / steps;
+    if (name == "sweep")
+      sweepCpu = cpu;
+  }
+  state.counters["step_ms_cpu"] = 1e3 * cpuSeconds / steps;
+  state.counters["coupled_over_sweep_cpu"] = sweepCpu > 0.0 ? cpuSeconds / sweepCpu : 0.0;
   state.counters["particle_links"] = double(solver->geometry().particleLinkCount());
   const double fluidCells = double(solver->geometry().fluidCellCount());
   state.counters["fluid_cells"] = fluidCells;

@@ -141,23 +141,28 @@ public:
     torque_.assign(spheres_.size(), dem::Vec3{});
     wallForce_ = {};
     dem::Stopwatch stage(dem::Stopwatch::Clocks::Wall);
+    profile_.start();
     if (comm_) {
       if (remapEachStep_)
         throw std::logic_error("lbm: moving particles are not decomposed into slabs (issue 13)");
       exchangeHalo();
       haloSeconds_ += stage.lapSeconds();
+      profile_.lap(Stage::Halo);
     }
     if (remapEachStep_)
       remap(true);
     mappingSeconds_ += stage.lapSeconds();
-    if (geometry_.surfaceLinksValid())
+    if (geometry_.surfaceLinksValid()) {
       bounceBackSurface();
-    else
+    } else {
       bounceBack(geometry_.particleLinks(), true);
+      profile_.lap(Stage::BounceParticles);
+    }
     bounceBack(geometry_.wallLinks(), false);
     if (comm_ && sumForcesEachStep_)
       sumForcesOverRanks();
     bounceSeconds_ += stage.lapSeconds();
+    profile_.lap(Stage::BounceWalls);
     if (forced_) {
       const UniformForce<Real_T> g{Real_T(bodyForce_.x), Real_T(bodyForce_.y), Real_T(bodyForce_.z)};
       f_.sweep(config_.kernel, coll_, g, buffers_);
@@ -165,10 +170,12 @@ public:
       f_.sweep(config_.kernel, coll_, NoForce{}, buffers_);
     }
     sweepSeconds_ += stage.lapSeconds();
+    profile_.lap(Stage::Sweep);
     for (const OpenPlane& p : openPlanes_)
       applyOpenPlane(p);
     ++steps_;
     openSeconds_ += stage.lapSeconds();
+    profile_.lap(Stage::Open);
   }
 
   CellState cell(int x, int y, int z) const override { return stateOf(shape_.index(x, y, z)); }
@@ -302,6 +309,8 @@ private:
       geometry_.updateParticles(spheres_, config_.boundaryLaw);
     else
       geometry_.mapParticles(spheres_, config_.boundaryLaw);
+    if (motion)
+      profile_.lap(Stage::Geometry);
     // Covered: the node's fluid momentum goes to the particle (Aidun, Lu and Ding 1998), and its
     // mass to the particle's ledger (pendingMass_), to be given back where the particle uncovers.
     const std::size_t np = spheres_.size();
@@ -375,10 +384,13 @@ private:
         torque_[ch.particle] -= dem::cross(ch.arm, j);
       }
     }
-    if (motion)
+    if (motion) {
+      profile_.lap(Stage::CoverRefill);
       spreadLedger();
-    else
+      profile_.lap(Stage::Ledger);
+    } else {
       pendingMass_.assign(np, 0.0);
+    }
   }
 
   // A ledger beyond ledgerSpreadThreshold node masses (the refill share could not pay it back: the
@@ -404,6 +416,7 @@ private:
       if (std::fabs(pendingMass_[p]) > ledgerSpreadThreshold && count[p] > 0.0) {
         delta[p] = pendingMass_[p] / count[p];
         pendingMass_[p] = 0.0;
+        ++ledgerSpreads_;
       }
     for (const Link& l : links)
       if (delta[l.owner] != 0.0) {
@@ -414,21 +427,41 @@ private:
       }
   }
 
-  // spreadLedger over the compact lists: the same additions, only the spheres over the threshold.
+  // spreadLedger over the compact lists: the same mass per node, only the spheres over the
+  // threshold. With fastCoupling_ a fluid node with k links to the sphere gets k delta w_i once
+  // (one pass counts the links per node in linksAtNode_, the next adds and clears), not delta w_i
+  // k times: k-fold fewer scattered updates of its 19 populations, the same mass to round-off.
   void spreadLedgerSurface() {
     const auto& lists = geometry_.surfaceLinks();
+    if (fastCoupling_)
+      linksAtNode_.resize(shape_.cells, 0);
     for (std::size_t p = 0; p < lists.size(); ++p) {
       if (!(std::fabs(pendingMass_[p]) > ledgerSpreadThreshold) || lists[p].empty())
         continue;
       const double delta = pendingMass_[p] / double(lists[p].size());
       pendingMass_[p] = 0.0;
+      ++ledgerSpreads_;
+      if (!fastCoupling_) {
+        for (const SurfaceLink& l : lists[p])
+          addToNode(l.fluid, delta);
+        continue;
+      }
+      for (const SurfaceLink& l : lists[p]) // at most 18 links per node and sphere
+        ++linksAtNode_[l.fluid];
       for (const SurfaceLink& l : lists[p]) {
-        Slot slot[Q];
-        f_.cellSlots(l.fluid, slot);
-        for (int i = 0; i < Q; ++i)
-          *slot[i] += Real_T(w[i] * delta);
+        const unsigned k = linksAtNode_[l.fluid];
+        if (k == 0)
+          continue;
+        linksAtNode_[l.fluid] = 0;
+        addToNode(l.fluid, double(k) * delta);
       }
     }
+  }
+  void addToNode(std::uint32_t cell, double mass) {
+    Slot slot[Q];
+    f_.cellSlots(cell, slot);
+    for (int i = 0; i < Q; ++i)
+      *slot[i] += Real_T(w[i] * mass);
   }
 
   // Step 2 of Solver.hpp under the Surface scheme (SurfaceBounce.hpp): one sphere per thread.
@@ -456,11 +489,13 @@ private:
     for (long long p = 0; p < np; ++p)
       exchange_[p] =
           bounceSphere<L, Storage_T<Real_T>::shifted>(base, ps, lists[p], spheres_[p], n, periodic, ladd);
+    profile_.lap(Stage::BounceParticles);
     for (long long p = 0; p < np; ++p) {
       force_[p] += exchange_[p].force;
       torque_[p] += exchange_[p].torque;
       bounceMassShift_ += std::fabs(exchange_[p].massChange);
     }
+    profile_.lap(Stage::ForceSum);
   }
 
   // Mass kept by the particle boundary (docs/lbm.md, 'Mass'). The bounce-back of one particle
@@ -621,6 +656,7 @@ private:
   SweepBuffers<Real_T> buffers_;
   std::vector<double> pendingMass_; // per particle: covered mass not yet refilled (lu)
   std::vector<SphereExchange> exchange_;
+  std::vector<std::uint8_t> linksAtNode_; // spreadLedgerSurface's count, zero between calls
   HaloBuffers halo_;
   double bounceMassShift_ = 0.0; // sum over steps and particles of |sum (b - f_i)| (lu)
 };

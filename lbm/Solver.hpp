@@ -42,6 +42,7 @@
 #include "lbm/Decomposition.hpp"
 #include "lbm/Mapping.hpp"
 #include "lbm/Permeability.hpp"
+#include "lbm/StageProfile.hpp"
 #include "lbm/StreamCollide.hpp"
 
 #include <array>
@@ -121,6 +122,11 @@ public:
   // force nor a mass debt (the ledger is cleared); step() re-maps as a motion when remapEachStep.
   virtual void mapParticles() = 0;
   void setRemapEachStep(bool on) { remapEachStep_ = on; }
+  // The coupled step's kernels of the Surface scheme (issue 13, fourth session): on (the default),
+  // the ledger spread adds once per fluid node what its links to the particle add; off, the
+  // previous kernel (once per link), kept for the comparison in one run (bench
+  // POREBENCH_LBM_COUPLED) and the test LbmCoupledKernels.*. Same mass per node; docs/lbm.md.
+  void setFastCoupling(bool on) { fastCoupling_ = on; }
 
   virtual void step() = 0;
 
@@ -144,6 +150,10 @@ public:
   // Accumulated wall time: mapping (covering, refilling, links), bounce_back (links and momentum
   // exchange), collide_stream (the sweep), open_boundaries.
   std::vector<std::pair<std::string, double>> componentSeconds() const;
+  // The finer split of step() into sub-stages with wall and CPU time (StageProfile.hpp), off unless
+  // enabled (the benchmarks).
+  StageProfile& stageProfile() { return profile_; }
+  const StageProfile& stageProfile() const { return profile_; }
 
   // Macroscopic state of one cell (physical velocity, with the half force of Guo forcing).
   virtual CellState cell(int x, int y, int z) const = 0;
@@ -155,6 +165,8 @@ public:
   // that the per-particle shift removed (lu, summed over steps).
   virtual double pendingMass() const = 0;
   virtual double bounceBackMassShift() const = 0;
+  // How often a particle's ledger was spread over its link nodes (spreadLedger), over all steps.
+  long long ledgerSpreadCount() const { return ledgerSpreads_; }
   // Throws DivergenceError if a fluid cell is not finite or |u| exceeds maxSpeed (lu).
   virtual void checkHealth(double maxSpeed) const = 0;
   // Largest |u| over fluid cells.
@@ -169,12 +181,15 @@ protected:
   dem::Vec3 bodyForce_;
   bool forced_ = false;
   bool remapEachStep_ = false;
+  bool fastCoupling_ = true;
   std::vector<OpenPlane> openPlanes_;
   std::vector<LatticeSphere> spheres_;
   std::vector<dem::Vec3> force_, torque_;
   dem::Vec3 wallForce_;
   long long steps_ = 0;
+  long long ledgerSpreads_ = 0;
   double mappingSeconds_ = 0, bounceSeconds_ = 0, sweepSeconds_ = 0, openSeconds_ = 0, haloSeconds_ = 0;
+  StageProfile profile_;
   const Communicator* comm_ = nullptr;
   bool commPeriodic_ = false;
   bool sumForcesEachStep_ = true;

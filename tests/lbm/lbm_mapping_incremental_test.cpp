@@ -186,6 +186,10 @@ struct CoupledScene {
   KernelVariant kernel = KernelVariant::InPlacePrefetch;
   Precision precision = Precision::Double; // of the Surface solver (the reference is double)
   double tolerance = 1e-13;
+  // The reference: the Full map with Solver.cpp's link loop, or (previousKernels) the Surface
+  // scheme with the previous coupled kernels (Solver::setFastCoupling(false)), same precision.
+  bool previousKernels = false;
+  double speed = 1.0; // scales the spheres' velocities
 };
 
 std::unique_ptr<Solver> coupled(const CoupledScene& sc, MappingScheme scheme, int n,
@@ -239,8 +243,11 @@ void solverAgainstFull(const CoupledScene& sc) {
     p.radius *= 0.5;
     p.centre = p.centre * 0.5;
   }
-  auto full = coupled(sc, MappingScheme::Full, n),
+  auto full = sc.previousKernels ? coupled(sc, MappingScheme::Surface, n, sc.precision)
+                                 : coupled(sc, MappingScheme::Full, n),
        surface = coupled(sc, MappingScheme::Surface, n, sc.precision);
+  if (sc.previousKernels)
+    full->setFastCoupling(false);
   const double tol = sc.tolerance;
   double force = 0.0;
   for (int t = 0; t < 24; ++t) {
@@ -251,6 +258,7 @@ void solverAgainstFull(const CoupledScene& sc) {
       const double across = sc.walls ? 0.0 : 1.0;
       s[p].velocity = {0.03 * std::sin(1.0 * p), 0.03 * across * std::cos(2.0 * p),
                        0.05 * across * std::sin(3.0 * p)};
+      s[p].velocity = s[p].velocity * sc.speed;
       s[p].angularVelocity = {0.002 * std::cos(1.0 * p), 0.004, -0.003 * std::sin(2.0 * p)};
       for (int a = 0; a < 3; ++a)
         s[p].centre[a] = std::fmod(s0[p].centre[a] + s[p].velocity[a] * t + 10.0 * n, double(n));
@@ -296,7 +304,11 @@ void solverAgainstFull(const CoupledScene& sc) {
       return;
     force = std::max(force, fmax);
   }
-  EXPECT_GT(force, 1e-4); // the exchange is not trivial
+  EXPECT_GT(force, 1e-4);   // the exchange is not trivial
+  if (sc.previousKernels) { // the changed kernel acted, as often in both
+    EXPECT_GE(surface->ledgerSpreadCount(), 20);
+    EXPECT_EQ(surface->ledgerSpreadCount(), full->ledgerSpreadCount());
+  }
   EXPECT_GT(surface->geometry().particleLinkCount(), 10000u);
   const auto [fullMaps, tracks] = surface->geometry().trackingCounts();
   EXPECT_GE(tracks, 20u) << fullMaps << " full maps";
@@ -317,6 +329,27 @@ TEST(LbmIncrementalMapping, SolverMatchesFullRemapWallsBouzidi) {
 // scale (a first run with 1e-7 failed at 1.1e-7 on a velocity); tolerance 1e-6.
 TEST(LbmIncrementalMapping, SolverSinglePrecisionTracksDouble) {
   solverAgainstFull({.precision = Precision::Single, .tolerance = 1e-6});
+}
+
+// The coupled kernel of issue 13's fourth session (the ledger spread once per node with k links,
+// Solver::setFastCoupling) against the previous one (once per link), same scheme and precision:
+// the spread adds k delta w_i once instead of delta w_i k times, a round-off change (~1e-16 of a
+// population in double, a float rounding in single) per spread, so 1e-13 of the scales as above
+// in double and 1e-6 in single (as for single against double). The spheres move twice as fast as
+// above so that their ledgers pass the spread threshold (>= 20 spreads in 24 steps, checked).
+TEST(LbmCoupledKernels, FastMatchesPreviousPeriodicBouzidi) {
+  solverAgainstFull({.previousKernels = true, .speed = 2.0});
+}
+TEST(LbmCoupledKernels, FastMatchesPreviousWallsLaddTwoLattices) {
+  solverAgainstFull({.walls = true,
+                     .law = BoundaryLaw::Ladd,
+                     .kernel = KernelVariant::SplitPrefetch,
+                     .previousKernels = true,
+                     .speed = 2.0});
+}
+TEST(LbmCoupledKernels, FastMatchesPreviousSinglePrecision) {
+  solverAgainstFull(
+      {.precision = Precision::Single, .tolerance = 1e-6, .previousKernels = true, .speed = 2.0});
 }
 
 } // namespace
