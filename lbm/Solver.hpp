@@ -9,6 +9,10 @@
 //   Mapping.hpp/.cpp   cell owners (fluid, wall, open plane, particle) and the bounce-back links
 //   Solver.hpp/.cpp    this file: one step = map particles (covering/refilling), bounce-back and
 //                      momentum exchange on the link list, the sweep, open boundaries
+//   SolverImpl.hpp     the solver class template behind Solver::create: the step, the sums over
+//                      fluid cells, the bounce-back, open planes
+//   SolverRefill.hpp   its moving-particle part: covering, refilling, the mass ledger
+//   StageProfile.hpp   the optional wall/CPU split of a step into sub-stages (benchmarks)
 //   Units.hpp/.cpp     the single SI <-> lattice conversion, with the stability checks
 //   Permeability.*     fixed-bed permeability (`porebench permeability --fluid lbm`)
 //   LbmFluidModel.*    dem::FluidModel for coupled DEM-LBM runs
