@@ -158,6 +158,17 @@ const dem::ParamTable<PnmFluidConfig>& coupledParams() {
        .range = ParamRange::positive(),
        .unit = "-",
        .doc = "a boundary pore is large above this many times the median interior void volume"},
+      {.key = "volume_change_sources",
+       .field = field<&PnmFluidConfig::volumeChangeSources>(),
+       .doc =
+           "pore balance sum q = -dV/dt (true) or the paper's literal sum q = 0 (false, a sensitivity case)",
+       .citation = "paper Eq. 4"},
+      {.key = "force_jump_diagnostics",
+       .field = field<&PnmFluidConfig::forceJumpDiagnostics>(),
+       .doc = "log the force jump of each re-tessellation (an extra solve each; no force changes)"},
+      {.key = "flux_diagnostics",
+       .field = field<&PnmFluidConfig::fluxDiagnostics>(),
+       .doc = "log the fixed-bed flux of each exchange without the volume sources (an extra solve each)"},
   }};
   return table;
 }

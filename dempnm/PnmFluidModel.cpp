@@ -165,7 +165,10 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   }
   checkInsideBox(state, options_.box, options_.periodic, exchanges_);
   const double f2 = options_.retessellationFraction * options_.retessellationFraction;
+  std::vector<Vec3> beforeFlip;
   if (!network_ || crossed || options_.retessellationFraction == 0.0 || maxMove2 > f2) {
+    if (network_ && options_.forceJumpDiagnostics)
+      beforeFlip = forcesOfOldTopology(state, state.time);
     rebuild(state);
   } else {
     std::vector<Vec3> moved(n);
@@ -175,38 +178,26 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
     ++updates_;
   }
 
-  // dV_i/dt = sum_j A_ij n_ij . vbar_ij (outward), vbar the mean of the three facet sites.
-  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
-  const Tessellation& tess = network_->tessellation();
-  const NetworkGeometry& geom = network_->geometry();
-  volumeRate_.assign(tess.pores.size(), 0.0);
-  for (std::size_t t = 0; t < tess.throats.size(); ++t) {
-    const Throat& th = tess.throats[t];
-    Vec3 vbar;
-    for (int k = 0; k < 3; ++k) {
-      const int p = tess.sites[th.site[k]].particle;
-      if (p >= 0)
-        vbar += state.velocity[p];
-    }
-    vbar = vbar / 3.0;
-    const double rate = geom.throats[t].totalArea * dot(geom.throats[t].normal, vbar);
-    volumeRate_[th.pore[0]] += rate;
-    volumeRate_[th.pore[1]] -= rate;
+  computeVolumeRates(state);
+  // The flux bookkeeping of issue 16 item 5: the fixed-bed flux of the current configuration first
+  // (the same network and dP without the volume-change sources; the solve below then overwrites it).
+  if (options_.fluxDiagnostics) { // at the dP the exchange starts from (the secant's first guess)
+    network_->solve(pressureDrop_);
+    fixedBedFlowSum_ += network_->flowRate();
   }
-  addSeconds("volume_rate", stopwatch.wallSeconds());
-
-  if (options_.superficialVelocity > 0.0)
-    solveAtPrescribedFlux(state.time);
-  else
-    network_->solve(pressureDrop_, volumeRate_);
+  solveNetwork(state.time);
   network_->computeForces();
-  // The flux bookkeeping of issue 16 item 5: the volume-change sources that the fixed-pressure
-  // inlet and outlet pores absorb (they add to or take from the measured flow rate Q).
+  if (!beforeFlip.empty())
+    recordForceJump(beforeFlip);
+  // The volume-change sources that the fixed-pressure inlet and outlet pores absorb (they add to or
+  // take from the measured flow rate Q) and those of the interior pores (Q_in - Q_out).
   const double q = network_->flowRate();
   flowRateSum_ += q;
   for (std::size_t i = 0; i < volumeRate_.size(); ++i)
     if (poreFace_[i] != 0)
       (poreFace_[i] == 1 ? inletSourceSum_ : outletSourceSum_) += volumeRate_[i];
+    else
+      interiorSourceSum_ += volumeRate_[i];
 
   // Mean particle velocity and the cell-averaged interstitial fluid velocity (lab frame).
   Vec3 meanV;
@@ -215,7 +206,7 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
   const double relative = superficialRelativeVelocity();
   meanFluidVelocity_ = meanV.z + relative / porosity_;
 
-  stopwatch.restart();
+  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
   const auto& pf = network_->particleForces();
   const Vec3 fluidV{meanV.x, meanV.y, meanFluidVelocity_};
   const double gradient = pressureDrop_ / lz;
@@ -264,6 +255,82 @@ void PnmFluidModel::exchange(const dem::ParticleStateView& state, std::span<Vec3
           "the boundary pores)");
     pressureDrop_ += options_.forceRelaxation * (pressureDrop_ * options_.targetForce / fz - pressureDrop_);
   }
+}
+
+// dV_i/dt = sum_j A_ij n_ij . vbar_ij (outward), vbar the mean of the three facet sites.
+void PnmFluidModel::computeVolumeRates(const dem::ParticleStateView& state) {
+  dem::Stopwatch stopwatch(dem::Stopwatch::Clocks::Wall);
+  const Tessellation& tess = network_->tessellation();
+  const NetworkGeometry& geom = network_->geometry();
+  volumeRate_.assign(tess.pores.size(), 0.0);
+  for (std::size_t t = 0; t < tess.throats.size(); ++t) {
+    const Throat& th = tess.throats[t];
+    Vec3 vbar;
+    for (int k = 0; k < 3; ++k) {
+      const int p = tess.sites[th.site[k]].particle;
+      if (p >= 0)
+        vbar += state.velocity[p];
+    }
+    vbar = vbar / 3.0;
+    const double rate = geom.throats[t].totalArea * dot(geom.throats[t].normal, vbar);
+    volumeRate_[th.pore[0]] += rate;
+    volumeRate_[th.pore[1]] -= rate;
+  }
+  addSeconds("volume_rate", stopwatch.wallSeconds());
+}
+
+// The pressure solve of one exchange: the drive (prescribed flux or dP) with the pore volume
+// rates as sources, or without them for the paper's sum_j q_ij = 0.
+void PnmFluidModel::solveNetwork(double time) {
+  if (!options_.volumeChangeSources)
+    std::fill(volumeRate_.begin(), volumeRate_.end(), 0.0);
+  if (options_.superficialVelocity > 0.0)
+    solveAtPrescribedFlux(time);
+  else
+    network_->solve(pressureDrop_, volumeRate_);
+}
+
+// The drive's state (dP, the secant slope and counters) is restored: the diagnostic changes nothing
+// the run sees. An old topology that cannot be solved at the new positions is counted, not fatal.
+std::vector<Vec3> PnmFluidModel::forcesOfOldTopology(const dem::ParticleStateView& state, double time) {
+  std::vector<Vec3> moved(state.position.size());
+  for (std::size_t i = 0; i < moved.size(); ++i)
+    moved[i] = tessFrame_[i] + (continuous_[i] - atTess_[i]);
+  const double dp = pressureDrop_, slope = fluxSlope_, maxError = maxFluxError_;
+  const long solves = fluxSolves_;
+  std::vector<Vec3> forces;
+  try {
+    network_->updatePositions(moved);
+    computeVolumeRates(state);
+    solveNetwork(time);
+    network_->computeForces();
+    forces = network_->particleForces();
+  } catch (const std::exception&) {
+    ++forceJumpFailures_;
+  }
+  pressureDrop_ = dp;
+  fluxSlope_ = slope;
+  maxFluxError_ = maxError;
+  fluxSolves_ = solves;
+  return forces;
+}
+
+void PnmFluidModel::recordForceJump(const std::vector<Vec3>& before) {
+  const auto& after = network_->particleForces();
+  double d2 = 0.0, f2 = 0.0, zBefore = 0.0, zAfter = 0.0;
+  for (std::size_t i = 0; i < before.size() && i < after.size(); ++i) {
+    d2 += norm2(after[i] - before[i]);
+    f2 += norm2(before[i]);
+    zBefore += before[i].z;
+    zAfter += after[i].z;
+  }
+  const double rms = f2 > 0.0 ? std::sqrt(d2 / f2) : 0.0;
+  const double z = zBefore != 0.0 ? std::abs(zAfter - zBefore) / std::abs(zBefore) : 0.0;
+  ++forceJumps_;
+  forceJumpRmsSum_ += rms;
+  forceJumpRmsMax_ = std::max(forceJumpRmsMax_, rms);
+  forceJumpZSum_ += z;
+  forceJumpZMax_ = std::max(forceJumpZMax_, z);
 }
 
 // Secant iterations on U_in(dP) - U_target (U_in the inlet flux over the cross-section, affine in dP
@@ -355,7 +422,20 @@ std::vector<std::pair<std::string, double>> PnmFluidModel::diagnostics() const {
       {"mean_flow_rate_m3_s", flowRateSum_ / e},
       {"mean_inlet_pore_volume_rate_m3_s", inletSourceSum_ / e},
       {"mean_outlet_pore_volume_rate_m3_s", outletSourceSum_ / e},
+      {"mean_interior_pore_volume_rate_m3_s", interiorSourceSum_ / e},
+      {"mean_outlet_flow_rate_m3_s", (flowRateSum_ - interiorSourceSum_) / e},
   };
+  if (options_.fluxDiagnostics)
+    d.emplace_back("mean_fixed_bed_flow_rate_m3_s", fixedBedFlowSum_ / e);
+  if (options_.forceJumpDiagnostics) {
+    const double j = std::max<double>(1.0, static_cast<double>(forceJumps_));
+    d.insert(d.end(), {{"force_jumps", static_cast<double>(forceJumps_)},
+                       {"force_jump_unsolved", static_cast<double>(forceJumpFailures_)},
+                       {"force_jump_rms_mean", forceJumpRmsSum_ / j},
+                       {"force_jump_rms_max", forceJumpRmsMax_},
+                       {"force_jump_total_z_mean", forceJumpZSum_ / j},
+                       {"force_jump_total_z_max", forceJumpZMax_}});
+  }
   if (network_)
     for (const auto& [k, v] : network_->result().diagnostics)
       d.emplace_back("last_" + k, v);

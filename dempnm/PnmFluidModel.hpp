@@ -33,10 +33,20 @@
 //     iterations on Q_in(dP) = U A (Q_in is affine in dP for the viscous law, so the third solve is
 //     exact to round-off; with the inertial term they iterate to fluxTolerance), starting from the
 //     previous exchange's dP and slope; otherwise dP stays at its initial value. With a periodic flow axis
-//     the force-control update is additive, dP <- dP + relaxation (F_target - F_z) / A (A the cross-section, the
-//     exact dF/dP of the viscous network), because F_z = dP A + F_m with F_m the forces of the pore
+//     the force-control update is additive, dP <- dP + relaxation (F_target - F_z) / A (A the cross-section,
+//     the exact dF/dP of the viscous network), because F_z = dP A + F_m with F_m the forces of the pore
 //     volume changes, which the multiplicative form takes for part of the drive.
 // Torques are zero (Eqs. 6-7 give forces only).
+// Diagnostics of the network's dynamics (issue 16 item 5; they change no force):
+//  - volumeChangeSources = false solves the paper's literal pore balance sum_j q_ij = 0 (its Eq. 4)
+//    instead of -dV_i/dt (a sensitivity case: the displaced fluid then has nowhere to go);
+//  - forceJumpDiagnostics: at each re-tessellation the old topology is first moved to the new
+//    positions and solved (same dP, its own volume rates), then the new network; the change of the
+//    particle forces between the two is the jump a Delaunay flip gives (r.m.s. over particles / r.m.s.
+//    force, and the change of the total force along z / |total|), mean and largest over the run;
+//  - fluxDiagnostics: each exchange also solves the current network without the volume-change sources
+//    (the fixed-bed flux of the current configuration at the same dP) and reports the outlet flux
+//    Q_out = Q_in - sum of the interior pores' dV/dt (the pore mass balance) and that sum.
 // A particle centre outside the box along a non-periodic axis (a bed blown out of the top) or a
 // non-finite one stops the run with dem::InstabilityError (step() = the fluid exchange index,
 // particle() = the particle) naming the time, position, box and the fix.
@@ -75,6 +85,9 @@ struct PnmFluidConfig {
   int maxFluxIterations = 30;
   bool boundaryDrag = true;
   double largePoreFactor = 3.0;
+  bool volumeChangeSources = true;   // false: the paper's sum_j q_ij = 0 (header)
+  bool forceJumpDiagnostics = false; // the force jump per re-tessellation (an extra solve each)
+  bool fluxDiagnostics = false;      // the fixed-bed flux of each exchange (an extra solve each)
 };
 
 class PnmFluidModel : public dem::FluidModel {
@@ -110,6 +123,11 @@ private:
   void rebuild(const dem::ParticleStateView& state);
   void addSeconds(const std::string& name, double s);
   void solveAtPrescribedFlux(double time);
+  void computeVolumeRates(const dem::ParticleStateView& state);
+  void solveNetwork(double time);
+  // Solves the network of before the re-tessellation at the current positions: its particle forces.
+  std::vector<dem::Vec3> forcesOfOldTopology(const dem::ParticleStateView& state, double time);
+  void recordForceJump(const std::vector<dem::Vec3>& before);
 
   PnmFluidConfig options_;
   std::unique_ptr<FlowNetwork> network_;
@@ -130,6 +148,9 @@ private:
   long exchanges_ = 0, tessellations_ = 0, updates_ = 0;
   double boundaryParticleSum_ = 0.0, largePoreSum_ = 0.0, dropRatioSum_ = 0.0;
   double flowRateSum_ = 0.0, inletSourceSum_ = 0.0, outletSourceSum_ = 0.0;
+  double interiorSourceSum_ = 0.0, fixedBedFlowSum_ = 0.0;
+  long forceJumps_ = 0, forceJumpFailures_ = 0;
+  double forceJumpRmsSum_ = 0.0, forceJumpRmsMax_ = 0.0, forceJumpZSum_ = 0.0, forceJumpZMax_ = 0.0;
   std::vector<std::pair<std::string, double>> seconds_; // of networks already replaced + own
 };
 
