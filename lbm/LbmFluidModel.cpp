@@ -204,11 +204,29 @@ void LbmFluidModel::developFlow(std::vector<LatticeSphere> atRest, double time) 
   double previous = 0.0;
   const int every = 50;
   const dem::Vec3 drive = solver_->bodyForce();
-  const long long ramp = std::max<long long>(1, config_.developFlowRampSteps);
+  const double driveTime = config_.density * config_.expectedSpeed / dem::norm(config_.bodyForce); // s
+  const long long ramp =
+      config_.developFlowRampRelaxations > 0.0 && driveTime > 0.0 && std::isfinite(driveTime)
+          ? std::max<long long>(1,
+                                std::llround(config_.developFlowRampRelaxations * driveTime / units_->dt()))
+          : std::max<long long>(1, config_.developFlowRampSteps);
+  developRampSteps_ = ramp;
+  const double drive2 = dem::dot(drive, drive);
+  const auto balance = [&] { // sum F_MEM . G / (|G|^2 N_fluid) - 1, lattice units
+    dem::Vec3 sum;
+    for (const dem::Vec3& f : solver_->particleForce())
+      sum += f;
+    const double fluid = static_cast<double>(solver_->geometry().fluidCellCount());
+    return drive2 > 0.0 ? dem::dot(sum, drive) / (drive2 * fluid) - 1.0 : 0.0;
+  };
+  double lastBalance = 0.0;
   for (long long k = 1; k <= config_.developFlowMaxSteps; ++k) {
     solver_->setBodyForce(drive * std::min(1.0, static_cast<double>(k) / static_cast<double>(ramp)));
     solver_->step();
     ++developSteps_;
+    const double b = balance();
+    developForceBalance_ = 0.5 * (b + lastBalance); // the two-step mean (period-2 modes, header)
+    lastBalance = b;
     if (k % every != 0)
       continue;
     try {
@@ -226,6 +244,7 @@ void LbmFluidModel::developFlow(std::vector<LatticeSphere> atRest, double time) 
     }
     previous = u;
   }
+  developMeanSpeed_ = dem::norm(meanFluidVelocity());
   solver_->setBodyForce(drive);
   solver_->setRemapEachStep(true);
 }
@@ -270,6 +289,9 @@ std::vector<std::pair<std::string, double>> LbmFluidModel::diagnostics() const {
            referenceMass_ > 0.0 ? solver_->bounceBackMassShift() / referenceMass_ : 0.0},
           {"develop_flow_steps", static_cast<double>(developSteps_)},
           {"develop_flow_converged", developConverged_ ? 1.0 : 0.0},
+          {"develop_flow_ramp_steps", static_cast<double>(developRampSteps_)},
+          {"develop_flow_force_balance", developForceBalance_},
+          {"develop_flow_mean_speed_m_s", developMeanSpeed_},
           {"lubrication_pairs_max", static_cast<double>(lubricationPairsMax_)},
           {"lubrication_pairs_mean", steps_ > 0 ? static_cast<double>(lubricationPairSteps_) / steps_ : 0.0},
           {"lubrication_min_gap_lu", lubricationMinGap_ < 1e29 ? lubricationMinGap_ : -1.0},

@@ -43,6 +43,15 @@
 // coupled run then starts from the developed flow through the initial packing, the state a pore
 // network (no fluid inertia) starts from, instead of an impulsive start from rest, which at
 // tau = 0.505 (Re = 100, 8 cells per diameter) kicked particles into 1.5 m/s collisions.
+// The body force rises linearly over developFlowRampSteps, or, with developFlowRampRelaxations > 0,
+// over that many drive times T = rho_f u / |G| (u = expectedSpeed): the mean-momentum balance of
+// the fluid, rho_f V_f du/dt = G V_f - F_drag with F_drag = G V_f u / u_steady, relaxes with
+// this T (the time the drive alone needs to accelerate the fluid to its steady speed). A ramp of a
+// few T keeps the start quasi-steady (no overshoot of this first-order lag); after it the lag, T/ramp
+// of the speed, decays as exp(-t / T). In the periodic cell T is 3-30 lattice steps at 8 cells per
+// diameter (Re 0.1-10), so a 1000-step ramp was most of the development (docs/comparison.md).
+// At the end the fluid's force balance sum F_MEM / (G V_f) - 1 is reported
+// (develop_flow_force_balance): it is 0 at steady state.
 //
 // At construction the model logs dx, dt, tau, nu_lu, cells per diameter, Mach and Re of
 // `expectedSpeed`, and throws std::invalid_argument naming the scene keys to change when tau is
@@ -87,6 +96,7 @@ struct LbmFluidConfig {
   long long developFlowMaxSteps = 0;                 // steps; 0 = start from fluid at rest
   double developFlowTolerance = 1e-3;                // relative change of the mean fluid speed over 50 steps
   long long developFlowRampSteps = 1000;             // the body force rises linearly over these steps
+  double developFlowRampRelaxations = 0.0;           // > 0: the ramp lasts so many T = rho_f u / |G| instead
   // Sub-grid lubrication (lbm/Lubrication.hpp, Nguyen and Ladd 2002): on, cut-offs in lattice
   // spacings, the gap floor as a fraction of the reduced radius.
   bool lubrication = true;
@@ -147,6 +157,9 @@ private:
   void checkMass(double time);
   long long developSteps_ = 0;
   bool developConverged_ = false;
+  long long developRampSteps_ = 0;
+  double developForceBalance_ = 0.0; // sum F_MEM . G / (|G|^2 V_f) - 1 at the end (two-step mean)
+  double developMeanSpeed_ = 0.0;    // m/s, the mean fluid speed at the end of the development
   std::vector<dem::Vec3> previousForce_, previousTorque_; // lattice units, last step
   long long lubricationPairsMax_ = 0;                     // most pairs inside a cut-off in one step
   long long lubricationPairSteps_ = 0;                    // sum over steps of the pairs

@@ -141,6 +141,12 @@ const dem::ParamTable<LbmFluidConfig>& coupledParams() {
        .range = ParamRange::atLeast(0),
        .unit = "steps",
        .doc = "the body force rises linearly over these steps"},
+      {.key = "develop_flow_ramp_relaxations",
+       .field = field<&LbmFluidConfig::developFlowRampRelaxations>(),
+       .range = ParamRange::atLeast(0.0),
+       .unit = "-",
+       .doc = "> 0: the ramp lasts so many drive times rho_f u / |G| (u the expected speed) instead of "
+              "develop_flow_ramp_steps"},
   }};
   return table;
 }

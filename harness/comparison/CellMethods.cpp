@@ -51,6 +51,7 @@ lbm::LbmFluidConfig lbmConfig(const CellParameters& cell, const FlowPoint& flow,
   c.speedKey = "the Reynolds number";
   c.averageForceOverTwoSteps = s.averageForceOverTwoSteps;
   c.developFlowMaxSteps = s.developFlowMaxSteps;
+  c.developFlowRampRelaxations = s.developFlowRampRelaxations;
   return c;
 }
 
@@ -70,6 +71,9 @@ MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const
     o.targetForce = cell.buoyantWeight() * static_cast<double>(scene.particles.size());
     o.boundaryDrag = settings.boundaryDrag;
     o.largePoreFactor = settings.largePoreFactor;
+    o.volumeChangeSources = settings.volumeChangeSources;
+    o.forceJumpDiagnostics = settings.forceJumpDiagnostics;
+    o.fluxDiagnostics = settings.fluxDiagnostics;
     return CoupledMethod{"pnm", buildFluidModel("pnm", o)};
   };
 }

@@ -29,6 +29,12 @@ struct PnmSettings {
   bool periodicFlowAxis = true;
   bool boundaryDrag = true; // Rong et al. 2013 drag in large inlet/outlet pores (paper 2.2; faces only)
   double largePoreFactor = 3.0;
+  // Issue 16 item 5 (dempnm::PnmFluidConfig): the paper's sum q = 0 instead of -dV/dt (a sensitivity
+  // case), and the diagnostics of the force jump per re-tessellation and of the fixed-bed flux (an
+  // extra solve per re-tessellation and per exchange; they change no force).
+  bool volumeChangeSources = true;
+  bool forceJumpDiagnostics = true;
+  bool fluxDiagnostics = true;
 };
 
 struct LbmSettings {
@@ -57,6 +63,11 @@ struct LbmSettings {
   // Develop the flow through the initial packing at rest first (lbm::LbmFluidConfig), at most
   // this many lattice steps: both methods then start from the steady flow through the packing.
   long long developFlowMaxSteps = 4000;
+  // The body force of that stage rises over so many drive times T = rho_f u / |G| (lbm::LbmFluidConfig
+  // developFlowRampRelaxations; 0: its fixed developFlowRampSteps, 1000). T is 3-30 lattice steps in
+  // the quick cell, so the fixed ramp was 65-80 % of the LBM's steps; the developed state is the same
+  // to 2e-3 (tests/harness/CellDevelopmentTest.cpp, docs/comparison.md).
+  double developFlowRampRelaxations = 3.0;
 };
 
 MethodFactory pnmMethod(const CellParameters& cell, const FlowPoint& flow, const PnmSettings& settings);

@@ -306,7 +306,19 @@ void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, con
                         withInterval(vsLbm.wasserstein1), vsLbm.wasserstein1.noiseFloor,
                         withInterval(vsLbm.permeabilityRel));
     }
-    md << "\n";
+    // The apparent flux of the two networks (issue 16 item 5): the inlet and outlet flux, the
+    // fixed-bed flux of the same configurations at the same dP, and the volume-change sources.
+    const auto fluxes = [&cell](const RunResult& run) {
+      std::map<std::string, double> d(run.diagnostics.begin(), run.diagnostics.end());
+      return fmt::format("Q_in {:.4g}, Q_out {:.4g}, fixed-bed Q {:.4g} m^3/s, pore volume sources inlet / "
+                         "interior / outlet {:.3g} / {:.3g} / {:.3g} m^3/s, dP {:.4g} Pa",
+                         d["mean_flow_rate_m3_s"], d["mean_outlet_flow_rate_m3_s"],
+                         d["mean_fixed_bed_flow_rate_m3_s"], d["mean_inlet_pore_volume_rate_m3_s"],
+                         d["mean_interior_pore_volume_rate_m3_s"], d["mean_outlet_pore_volume_rate_m3_s"],
+                         d["mean_pressure_drop_over_initial"] * cell.driveGradient() * cell.side());
+    };
+    md << fmt::format("\n\nFluxes (means over the exchanges): {}: {}; default network: {}.\n", label,
+                      fluxes(r), fluxes(*periodicPnm));
     for (const auto& [k, v] : r.diagnostics)
       if (k.rfind("mean_", 0) == 0)
         c.metrics["diag:" + k] = v;
@@ -322,7 +334,10 @@ void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, con
 //   windows: at St << 1 v' must not change (W1 to the base run within its noise floor);
 // - exchange interval: the base 0.2 tau_p against shorter intervals (the same distances);
 // - flux bookkeeping of each run: the network's flow rate Q beside the volume-change sources the
-//   fixed-pressure pores absorb (zero for the periodic network) and U_s from the particles' slip.
+//   fixed-pressure pores absorb (zero for the periodic network) and U_s from the particles' slip;
+//   the fixed-bed flux of the current configuration at the same dP (no volume-change sources);
+// - the force jump per re-tessellation (r.m.s. over particles / r.m.s. force, and of the total F_z);
+// - the paper's sum q = 0 against the -dV/dt pore balance (the same distances).
 void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, const CellParameters& cell,
                        const dem::Packing& packing, const std::optional<RunResult>& coupledBase,
                        SuiteResult& out, std::ostringstream& md) {
@@ -332,8 +347,11 @@ void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, co
   StatisticsOptions so;
   so.maxBins = p.maxPdfBins;
   md << "\n### DEM-PNM dynamics checks (Re = " << p.checkRe << ")\n\n"
-     << "| variant | std v' | W1 to base (noise floor) | apparent permeability (m^2) | Q (m^3/s) | inlet / "
-        "outlet pore volume sources (m^3/s) | wall (s) |\n|---|---|---|---|---|---|---|\n";
+     << "| variant | mean slip (m/s) | std v' | W1 to base (noise floor) | apparent permeability (m^2) | "
+        "Q_in / "
+        "Q_out (m^3/s) | fixed-bed Q (m^3/s) | inlet / interior / outlet pore volume sources (m^3/s) | force "
+        "jump per re-tessellation: r.m.s. mean / max, total F_z mean / max | wall (s) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   try {
     PnmSettings ps;
     ps.fluidTimeStep = baseStep;
@@ -353,13 +371,18 @@ void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, co
     const auto row = [&](const std::string& name, const RunResult& r, const RunState& st,
                          const PairComparison* cmp) {
       md << fmt::format(
-          "| {} | {} | {} | {} | {:.4g} | {:.3g} / {:.3g} | {:.1f} |\n", name, withInterval(st.vprimeStd),
+          "| {} | {} | {} | {} | {} | {:.4g} / {:.4g} | {:.4g} | {:.3g} / {:.3g} / {:.3g} | {:.3g} / {:.3g}, "
+          "{:.3g} / {:.3g} ({:g} re-tessellations) | {:.1f} |\n",
+          name, withInterval(st.meanSlip), withInterval(st.vprimeStd),
           cmp ? fmt::format("{} ({:.3g}{})", withInterval(cmp->wasserstein1), cmp->wasserstein1.noiseFloor,
                             cmp->wasserstein1.distinguishable ? "" : ", ~")
               : std::string("-"),
           withInterval(st.apparentPermeability), diag(r, "mean_flow_rate_m3_s"),
-          diag(r, "mean_inlet_pore_volume_rate_m3_s"), diag(r, "mean_outlet_pore_volume_rate_m3_s"),
-          r.wall_s);
+          diag(r, "mean_outlet_flow_rate_m3_s"), diag(r, "mean_fixed_bed_flow_rate_m3_s"),
+          diag(r, "mean_inlet_pore_volume_rate_m3_s"), diag(r, "mean_interior_pore_volume_rate_m3_s"),
+          diag(r, "mean_outlet_pore_volume_rate_m3_s"), diag(r, "force_jump_rms_mean"),
+          diag(r, "force_jump_rms_max"), diag(r, "force_jump_total_z_mean"),
+          diag(r, "force_jump_total_z_max"), diag(r, "force_jumps"), r.wall_s);
     };
     const auto record = [&](const std::string& name, const RunResult& r, const RunState& st,
                             const PairComparison& cmp, std::map<std::string, double> params) {
@@ -405,6 +428,14 @@ void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, co
       const PairComparison cmp = compareRuns(r, base, st.blockLength, baseState.blockLength, so);
       record(fmt::format("exchange {:g} tau_p", interval), r, st, cmp,
              {{"exchange_interval_tau_p", interval}});
+    }
+    {
+      PnmSettings paper = ps;
+      paper.volumeChangeSources = false;
+      const RunResult r = runCoupled(scene, cell, flow, pnmMethod(cell, flow, paper), control);
+      const RunState st = diagnose(r, cell, flow, so);
+      const PairComparison cmp = compareRuns(r, base, st.blockLength, baseState.blockLength, so);
+      record("paper sum q = 0", r, st, cmp, {{"volume_change_sources", 0.0}});
     }
     md << "\nA variant whose W1 to the base is marked `~` is not distinguishable from the base at this "
           "window (the noise floor: split halves of each run). At fixed buoyant weight and St << 1 the "

@@ -241,6 +241,41 @@ TEST(LbmFluidModel, DevelopedFlowStartsTheCoupledRunAtTheSteadyForce) {
   EXPECT_LT(f[0].z / (1.0 * cell), 0.5);
 }
 
+// The ramp in drive times (developFlowRampRelaxations, issue 16): T = rho_f u / |G| is the relaxation
+// time of the fluid's mean momentum (LbmFluidModel.hpp), 38 lattice steps here. A ramp of 3 T must
+// reach the developed state of the fixed 1000-step ramp, mean speed and force balance to 2e-3 (twice
+// the stage's tolerance of 1e-3 per 50 steps: each start is within it of the steady state), in fewer
+// than half the steps; the force balance sum F_MEM / (G V_f) - 1 is ~0 at steady state (1e-2: the
+// momentum exchange of the curved Bouzidi boundary is not exactly conservative).
+TEST(LbmFluidModel, ShortRampInDriveTimesReachesTheDevelopedStateOfTheLongRamp) {
+  auto c = sphereCell(1e-4);
+  c.bodyForce = {0, 0, 1.0};
+  c.developFlowMaxSteps = 5000;
+  std::vector<dem::Vec3> pos{{0.75e-3, 0.75e-3, 0.75e-3}}, vel(1), omega(1), f(1), t(1);
+  std::vector<double> rad{0.5e-3};
+  const dem::ParticleStateView v{pos, vel, omega, rad, 0.0};
+  const auto developed = [&](double relaxations) {
+    c.developFlowRampRelaxations = relaxations;
+    lbm::LbmFluidModel m(c, nullptr);
+    m.exchange(v, f, t);
+    std::map<std::string, double> d;
+    for (const auto& [k, x] : m.diagnostics())
+      d[k] = x;
+    d["dt"] = m.fluidTimeStep();
+    return d;
+  };
+  auto longRamp = developed(0.0), shortRamp = developed(3.0);
+  EXPECT_EQ(longRamp.at("develop_flow_ramp_steps"), 1000.0);
+  const double driveTime = c.density * c.expectedSpeed / 1.0;
+  EXPECT_EQ(shortRamp.at("develop_flow_ramp_steps"), std::llround(3.0 * driveTime / shortRamp.at("dt")));
+  EXPECT_EQ(shortRamp.at("develop_flow_converged"), 1.0);
+  EXPECT_LT(shortRamp.at("develop_flow_steps"), 0.5 * longRamp.at("develop_flow_steps"));
+  EXPECT_NEAR(shortRamp.at("develop_flow_mean_speed_m_s") / longRamp.at("develop_flow_mean_speed_m_s"), 1.0,
+              2e-3);
+  EXPECT_NEAR(shortRamp.at("develop_flow_force_balance"), longRamp.at("develop_flow_force_balance"), 2e-3);
+  EXPECT_LT(std::abs(longRamp.at("develop_flow_force_balance")), 1e-2);
+}
+
 // The one lattice-sizing rule (lbm/Lattice.hpp): dx from the first periodic axis, n + 2 nodes and
 // offset -1/2 on a non-periodic axis, and a periodic side that is not whole cells refused by name.
 TEST(LbmLatticeSizing, FirstPeriodicAxisFixesDxAndWallsAddTwoLayers) {
