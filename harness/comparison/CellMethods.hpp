@@ -31,10 +31,11 @@ struct PnmSettings {
   double largePoreFactor = 3.0;
   // Issue 16 item 5 (dempnm::PnmFluidConfig): the paper's sum q = 0 instead of -dV/dt (a sensitivity
   // case), and the diagnostics of the force jump per re-tessellation and of the fixed-bed flux (an
-  // extra solve per re-tessellation and per exchange; they change no force).
+  // extra solve per re-tessellation and per exchange; they change no force; the suite turns them on
+  // at the Re of its checks).
   bool volumeChangeSources = true;
-  bool forceJumpDiagnostics = true;
-  bool fluxDiagnostics = true;
+  bool forceJumpDiagnostics = false;
+  bool fluxDiagnostics = false;
 };
 
 struct LbmSettings {

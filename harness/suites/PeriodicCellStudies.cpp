@@ -31,6 +31,8 @@ MatchedRun runMatched(const SuiteParameters& p, const CellParameters& cell, cons
     PnmSettings ps;
     ps.fluidTimeStep = p.pnmStepRelaxationTimes * m.flow.relaxationTime;
     ps.periodicFlowAxis = p.pnmPeriodicFlowAxis;
+    // The dynamics checks' diagnostics on the run the checks and the faces case reuse as their base.
+    ps.forceJumpDiagnostics = ps.fluxDiagnostics = re == p.checkRe || re == p.retessellationRe;
     const MethodFactory factory = method == "pnm" ? pnmMethod(cell, m.flow, ps) : lbmMethod(cell, m.flow, ls);
     m.run = runCoupled(scene, cell, m.flow, factory, controlFor(p, cell, m.flow, threads));
     m.history.push_back({m.flow.viscosity, m.run.measuredReynolds});
@@ -272,6 +274,7 @@ void facesSensitivity(const SuiteContext& context, const SuiteParameters& p, con
   PnmSettings faces;
   faces.fluidTimeStep = p.pnmStepRelaxationTimes * flow.relaxationTime;
   faces.periodicFlowAxis = !p.pnmPeriodicFlowAxis;
+  faces.forceJumpDiagnostics = faces.fluxDiagnostics = true;
   const char* label = faces.periodicFlowAxis ? "periodic in z" : "fixed-pressure z faces";
   md << "\n### Sensitivity: DEM-PNM with " << label << " (Re = " << p.retessellationRe << ")\n\n";
   if (!periodicPnm) {
@@ -356,6 +359,7 @@ void pnmDynamicsChecks(const SuiteContext& context, const SuiteParameters& p, co
     PnmSettings ps;
     ps.fluidTimeStep = baseStep;
     ps.periodicFlowAxis = p.pnmPeriodicFlowAxis;
+    ps.forceJumpDiagnostics = ps.fluxDiagnostics = true;
     std::cerr << "periodic-cell: PNM checks at Re = " << p.checkRe << "\n";
     const dem::Scene scene = cellScene(cell, packing);
     const RunResult base = coupledBase && p.reMatchIterations == 0

@@ -65,11 +65,10 @@ TEST(CellDevelopment, DISABLED_ShortRampGivesTheDevelopedStateOfTheLongRamp) {
     for (const auto* d : {&before, &after})
       std::printf(
           "Re %g, %g cells/d, ramp %g steps: %g steps (converged %g), %.1f s CPU, mean speed %.6e m/s, "
-          "force balance %+.2e, Mach max %.4f\n",
+          "force balance %+.2e\n",
           re, n, d->diagnostics.at("develop_flow_ramp_steps"), d->diagnostics.at("develop_flow_steps"),
           d->diagnostics.at("develop_flow_converged"), d->cpuSeconds,
-          d->diagnostics.at("develop_flow_mean_speed_m_s"), d->diagnostics.at("develop_flow_force_balance"),
-          d->diagnostics.at("mach_max_sampled"));
+          d->diagnostics.at("develop_flow_mean_speed_m_s"), d->diagnostics.at("develop_flow_force_balance"));
     const double u0 = before.diagnostics.at("develop_flow_mean_speed_m_s");
     const double u1 = after.diagnostics.at("develop_flow_mean_speed_m_s");
     std::printf("Re %g: speed ratio - 1 = %+.2e, force balance %+.2e -> %+.2e, steps %g -> %g\n", re,
