@@ -409,11 +409,19 @@ Packing randomPacking(const Box& box, std::array<bool, 3> periodic, double targe
     *report = rep;
   if (!rep.converged) {
     std::ostringstream msg;
-    msg << "randomPacking: porosity " << targetPorosity << " with " << count << " spheres: max overlap "
-        << reached << " of the radius after " << relax.iterations << " iterations exceeds "
-        << options.maxOverlapFraction
-        << " (the target is at or beyond jamming for this size spread): raise the porosity, widen the radius "
-           "spread or raise maxIterations";
+    msg << "randomPacking: porosity " << targetPorosity << " with " << count << " spheres: ";
+    if (options.minGapFraction > 0.0)
+      msg << "a pair still " << (reached > 0.0 ? "overlaps by " : "apart by only ") << std::abs(reached)
+          << " of the radius after " << relax.iterations << " iterations, short of the required gap of "
+          << options.minGapFraction
+          << " mean radii (the spheres inflated by half the gap are at or beyond jamming, walls count): "
+             "lower the gap, raise the porosity or raise maxIterations";
+    else
+      msg << "max overlap " << reached << " of the radius after " << relax.iterations
+          << " iterations exceeds " << options.maxOverlapFraction
+          << " (the target is at or beyond jamming for this size spread): raise the porosity, widen the "
+             "radius "
+             "spread or raise maxIterations";
     throw std::runtime_error(msg.str());
   }
   return p;

@@ -403,6 +403,18 @@ private:
     checkParticleCount(t, "radius", expectedCount(box, 1.0 - porosity, radius, spread));
     dem::RandomPackingOptions options;
     options.maxOverlapFraction = std::min(options.maxOverlapFraction, overlapTolerance_);
+    // A minimum surface gap g (/ mean radius) is an overlap-free packing of spheres inflated to
+    // R (1 + g/2): solid fraction (1 - porosity)(1 + g/2)^3, which must stay below random close
+    // packing (0.64, as above) for the relaxation to open every gap.
+    if (const auto gap = t.optNumber("min_gap", NumberRange::closedOpen(0.0, 1.0))) {
+      const double inflated = (1.0 - porosity) * std::pow(1.0 + 0.5 * *gap, 3);
+      if (inflated > 0.64)
+        t.fail("min_gap", fmt::format("a gap of {:g} mean radii at porosity {:g} is a packing of solid "
+                                      "fraction {:.3f} of the inflated spheres, above random close packing "
+                                      "(0.64); allowed: (1 - porosity)(1 + min_gap/2)^3 <= 0.64",
+                                      *gap, porosity, inflated));
+      options.minGapFraction = *gap;
+    }
     try {
       addPacking(t, "porosity", dem::randomPacking(box, periodic, porosity, radius, spread, seed, options),
                  material, fixed, t.optVec3("velocity").value_or(dem::Vec3{}));

@@ -92,10 +92,10 @@ double nextViscosity(const std::vector<ReynoldsPoint>& history, double targetRey
 dem::Packing cellPacking(const CellParameters& cell) {
   const double l = cell.side();
   const dem::Box box{{0.0, 0.0, 0.0}, {l, l, l}};
-  dem::RandomPackingReport report;
-  dem::Packing p = dem::randomPacking(box, {true, true, true}, cell.porosity, 0.5 * cell.diameter, 0.0,
-                                      cell.seed, {}, &report);
-  return p;
+  dem::RandomPackingOptions options;
+  options.minGapFraction = cell.minGapFraction;
+  return dem::randomPacking(box, {true, true, true}, cell.porosity, 0.5 * cell.diameter, 0.0, cell.seed,
+                            options);
 }
 
 namespace {
@@ -119,6 +119,8 @@ dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing) {
   // is the file's own, so its check below still holds.
   if (cell.seed != CellParameters{}.seed)
     overrides.emplace_back("particles.0.seed", std::to_string(cell.seed));
+  if (cell.minGapFraction != CellParameters{}.minGapFraction)
+    overrides.emplace_back("particles.0.min_gap", tomlLiteral(cell.minGapFraction));
   const SceneFile file = loadCaseFile("periodic_cell/cell.toml", overrides);
   const dem::Scene& s = file.scene;
   const double l = cell.side();
@@ -148,7 +150,7 @@ dem::Scene cellScene(const CellParameters& cell, const dem::Packing& packing) {
   for (std::size_t i = 0; i < packing.size(); ++i) {
     const dem::ParticleInit& p = s.particles[i];
     for (int k = 0; k < 3; ++k)
-      expectSame("a particle position (random source: porosity, radius, seed)", p.position[k],
+      expectSame("a particle position (random source: porosity, radius, seed, min_gap)", p.position[k],
                  packing.centre[i][k]);
     expectSame("a particle radius", p.radius, packing.radius[i]);
     if (p.fixed || p.material != 0 || dem::norm(p.velocity) != 0.0 || dem::norm(p.angularVelocity) != 0.0)

@@ -67,6 +67,13 @@ struct CellParameters {
   double fluidDensity = 1000.0;    // kg/m^3, a liquid (viscosity set by Re)
   double gravity = 9.81;           // m/s^2
   std::uint64_t seed = 20190343;   // dem::randomPacking seed, shared by both methods
+  // Smallest surface gap of the initial packing / mean radius (cell.toml `min_gap`, the same packing
+  // for both methods). Without it FIRE's overlap removal stops pairs at touching distance: 4.6 pairs
+  // per sphere within the lubrication cut-off h_c = 2/3 lu at 12 cells/d (0.111 R), which close to
+  // contacts and jam the DEM-LBM cell (docs/lbm.md, issue 12). 0.12 R (0.06 d) puts every pair
+  // outside h_c from 12 cells/d up; the inflated packing has solid fraction 0.5 x 1.06^3 = 0.596, below
+  // random close packing. Above h_c at 8 cells/d would need 0.167 R, i.e. 0.639: at jamming.
+  double minGapFraction = 0.12;
   // DEM material (the same for both methods): reduced stiffness as in the paper's Table 1.
   double youngModulus = 5.0e7; // Pa
   double poissonRatio = 0.3;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -107,6 +108,41 @@ TEST(RandomPacking, ImpossibleTargetThrowsNamingTheOverlap) {
   }
   EXPECT_THROW(dem::randomPacking(box, {true, true, true}, 1.2, 1e-3, 0.0, 1), std::invalid_argument);
   EXPECT_THROW(dem::randomPacking(box, {true, true, true}, 0.5, -1e-3, 0.0, 1), std::invalid_argument);
+}
+
+// The periodic cell's start (cases/periodic_cell/cell.toml, issue 12): 403 equal spheres in a cube of
+// 15 R at porosity 0.5 with min_gap 0.12 R. The gap is the contract (every pair apart by 0.12 R);
+// without the option FIRE stops pairs at touching distance (the start that jammed the DEM-LBM cell),
+// so the same seed then has pairs far closer than 0.12 R and the check fails.
+TEST(RandomPacking, MinimumGapHoldsAtSolidFractionHalfAndFailsWithoutIt) {
+  const double r = 1.0;
+  const Box box{{0, 0, 0}, {15.0 * r, 15.0 * r, 15.0 * r}};
+  dem::RandomPackingOptions gap;
+  gap.minGapFraction = 0.12;
+  for (std::uint64_t seed : {20190343u, 20190344u}) { // the cell's seed and its second packing's
+    dem::RandomPackingReport rep;
+    const dem::Packing p = dem::randomPacking(box, {true, true, true}, 0.5, r, 0.0, seed, gap, &rep);
+    EXPECT_TRUE(rep.converged);
+    EXPECT_EQ(p.size(), 403u);
+    EXPECT_NEAR(dem::porosity(p), 0.5, 1e-9);
+    // Equal spheres: maxOverlapFraction is minus the smallest gap / R.
+    EXPECT_LE(dem::maxOverlapFraction(p), -0.12 * (1.0 - 1e-9)) << "seed " << seed;
+    std::printf("  seed %llu: smallest gap %.4f R after %d FIRE iterations\n",
+                static_cast<unsigned long long>(seed), -dem::maxOverlapFraction(p), rep.iterations);
+  }
+  const dem::Packing touching = dem::randomPacking(box, {true, true, true}, 0.5, r, 0.0, 20190343);
+  EXPECT_GT(dem::maxOverlapFraction(touching), -0.01) << "without the gap, pairs touch to within 0.01 R";
+  // A gap the inflated spheres cannot reach: 0.5 (1 + 0.2/2)^3 = 0.67 is above random close packing.
+  dem::RandomPackingOptions tooWide;
+  tooWide.minGapFraction = 0.2;
+  tooWide.maxIterations = 3000;
+  try {
+    dem::randomPacking(box, {true, true, true}, 0.5, r, 0.0, 20190343, tooWide);
+    FAIL() << "a gap of 0.2 R at porosity 0.5 is beyond random close packing of the inflated spheres";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("short of the required gap of 0.2 mean radii"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(LoosePacking, InsertionStateHasGapsAndSolidFraction) {

@@ -306,6 +306,20 @@ TEST(SceneParticles, AGeneratedSourceBeyondTheParticleLimitIsRefusedBeforeItIsGe
             "no error");
 }
 
+TEST(SceneParticles, ARandomSourceGapAboveRandomClosePackingIsRefusedNamingTheKey) {
+  // 0.5 (1 + 0.2/2)^3 = 0.666 of the inflated spheres: above 0.64, refused before any relaxation.
+  const std::string wide = readerError(
+      sceneWith("source = \"random\"\nporosity = 0.5\nradius = 1e-3\nseed = 1\nmin_gap = 0.2"), ".");
+  EXPECT_NE(wide.find("[particles[0]] min_gap: a gap of 0.2 mean radii at porosity 0.5"), std::string::npos)
+      << wide;
+  EXPECT_NE(wide.find("allowed: (1 - porosity)(1 + min_gap/2)^3 <= 0.64"), std::string::npos) << wide;
+  // The control: a gap the relaxation can open is read (0.4 x 1.06^3 = 0.48 with this box's walls).
+  EXPECT_EQ(
+      readerError(sceneWith("source = \"random\"\nporosity = 0.6\nradius = 1e-3\nseed = 1\nmin_gap = 0.12"),
+                  "."),
+      "no error");
+}
+
 // --- the memory a lattice needs (harness/LatticeMemory.hpp), for permeability and run -------------
 
 TEST(LatticeMemory, TheEstimateCountsCellsAndTheAllowedResolutionFits) {
