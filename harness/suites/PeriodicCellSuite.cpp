@@ -49,7 +49,8 @@ public:
     const double eps0 = dem::porosity(packing);
     md << "Cell: cube of " << cell.sideInDiameters << " d_p, d_p = " << cell.diameter << " m, "
        << packing.size() << " monodisperse spheres, porosity " << fmt::format("{:.4f}", eps0)
-       << " (dem::randomPacking, seed " << cell.seed << ", the same initial packing for both methods). "
+       << " (dem::randomPacking, seed " << cell.seed << ", smallest surface gap " << cell.minGapFraction
+       << " R, the same initial packing for both methods). "
        << "rho_p = " << cell.particleDensity << " kg/m^3, rho_f = " << cell.fluidDensity
        << " kg/m^3, buoyant gravity g' = " << fmt::format("{:.4g}", cell.reducedGravity())
        << " m/s^2. Drive G = (1 - eps)(rho_p - rho_f) g = " << fmt::format("{:.5g}", cell.driveGradient())
