@@ -40,7 +40,16 @@ using namespace comparison;
 
 struct SuiteParameters {
   std::vector<double> reynolds{0.1, 1.0, 10.0, 100.0};
-  double resolution = 8.0;                         // LBM cells per diameter of the coupled runs
+  double resolution = 8.0; // LBM cells per diameter of the coupled runs
+  // Quick: the Re whose coupled LBM runs at fineResolution instead (cases/periodic_cell/suite.toml
+  // [lbm] quick_fine_re, quick_fine_resolution; the cost rule there). Full and PERIODIC_CELL_N: none.
+  std::vector<double> fineResolutionRe;
+  double fineResolution = 12.0;
+  double resolutionAt(double re) const {
+    return std::find(fineResolutionRe.begin(), fineResolutionRe.end(), re) != fineResolutionRe.end()
+               ? fineResolution
+               : resolution;
+  }
   std::vector<double> staticResolutions{6, 8, 12}; // fixed-bed LBM permeability series
   std::vector<double> dynamicResolutions;          // extra coupled LBM runs at retessellationRe
   // Settle blocks and the window last at least so many particle relaxation times tau_p and so
@@ -126,6 +135,8 @@ inline SuiteParameters parametersFor(bool quick) {
     k.finish();
     const TomlTable l = section("lbm");
     p.lbmMaxCellReynolds = l.number("max_cell_reynolds", NumberRange::positive());
+    p.fineResolutionRe = l.numberList("quick_fine_re", NumberRange::positive());
+    p.fineResolution = l.number("quick_fine_resolution", NumberRange::positive());
     l.finish();
     root.finish();
   }
@@ -133,6 +144,7 @@ inline SuiteParameters parametersFor(bool quick) {
   if (!quick) {
     // Full: the paper's 40 cells per diameter; convergence at 10, 20, 30 (static and coupled).
     p.resolution = 40.0;
+    p.fineResolutionRe.clear();
     p.staticResolutions = {10, 20, 30, 40};
     p.dynamicResolutions = {10, 20, 30};
     p.blockRelaxationTimes = 4.0;
@@ -148,8 +160,10 @@ inline SuiteParameters parametersFor(bool quick) {
   }
   if (const std::vector<double> f = envList("PERIODIC_CELL_SEED_FLOOR", {}); !f.empty())
     p.seedFloorMethods = static_cast<int>(f.front());
-  if (const std::vector<double> n = envList("PERIODIC_CELL_N", {}); !n.empty())
+  if (const std::vector<double> n = envList("PERIODIC_CELL_N", {}); !n.empty()) {
     p.resolution = n.front();
+    p.fineResolutionRe.clear();
+  }
   if (const std::vector<double> m = envList("PERIODIC_CELL_REMATCH", {}); !m.empty())
     p.reMatchIterations = static_cast<int>(m.front());
   if (const std::vector<double> b = envList("PERIODIC_CELL_BLOCKS", {}); !b.empty())

@@ -26,7 +26,7 @@ MatchedRun runMatched(const SuiteParameters& p, const CellParameters& cell, cons
   m.flow = flowPointFor(cell, re);
   for (int it = 0;; ++it) {
     LbmSettings ls;
-    ls.resolution = p.resolution;
+    ls.resolution = p.resolutionAt(re);
     ls.developFlowMaxSteps = p.lbmDevelopMaxSteps;
     PnmSettings ps;
     ps.fluidTimeStep = p.pnmStepRelaxationTimes * m.flow.relaxationTime;

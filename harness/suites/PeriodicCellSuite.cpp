@@ -59,7 +59,11 @@ public:
           "particle (physics.md 5.5). DEM: Hertz-Mindlin with sliding friction, E = "
        << cell.youngModulus << " Pa, e = " << cell.restitution << ", mu_s = " << cell.slidingFriction
        << ", time step " << cell.rayleighFraction << " x Rayleigh. LBM: " << p.resolution
-       << " cells per diameter in the coupled runs.\n\n";
+       << " cells per diameter in the coupled runs";
+    for (std::size_t i = 0; i < p.fineResolutionRe.size(); ++i)
+      md << (i == 0 ? fmt::format(", {:g} at Re = ", p.fineResolution) : std::string(", "))
+         << fmt::format("{:g}", p.fineResolutionRe[i]);
+    md << ".\n\n";
 
     if (partEnabled("static"))
       staticPermeability(context, p, cell, packing, out, md);
@@ -98,12 +102,12 @@ public:
       for (const std::string method : {"pnm", "lbm"}) {
         if (!methodEnabled(method))
           continue;
-        const double cellRe = re / (eps0 * p.resolution); // u dx / nu of the mean interstitial speed
+        const double cellRe = re / (eps0 * p.resolutionAt(re)); // u dx / nu of the mean interstitial speed
         if (method == "lbm" && cellRe > p.lbmMaxCellReynolds) {
           CaseResult skipped;
           skipped.name = "Re=" + reLabel(re) + " lbm";
           skipped.method = method;
-          skipped.params = {{"re", re}, {"lbm_cells_per_diameter", p.resolution}};
+          skipped.params = {{"re", re}, {"lbm_cells_per_diameter", p.resolutionAt(re)}};
           skipped.metrics["not_run"] = 1.0;
           skipped.metrics["lattice_cell_reynolds"] = cellRe;
           out.cases.push_back(skipped);
@@ -112,7 +116,8 @@ public:
               "cell Reynolds number u dx / nu = {:.3g} at {:g} cells/d_p, above the {:g} up to "
               "which the fixed bed is bounded (docs/lbm.md 'Coupled cell at Re >= 10'); it "
               "needs >= {:g} cells/d_p (the full plan).\n",
-              re, cellRe, p.resolution, p.lbmMaxCellReynolds, std::ceil(re / (eps0 * p.lbmMaxCellReynolds)));
+              re, cellRe, p.resolutionAt(re), p.lbmMaxCellReynolds,
+              std::ceil(re / (eps0 * p.lbmMaxCellReynolds)));
           continue;
         }
         try {
@@ -123,7 +128,7 @@ public:
           failed.name = "Re=" + reLabel(re) + " " + method;
           failed.method = method;
           failed.pass = false;
-          failed.params = {{"re", re}, {"lbm_cells_per_diameter", p.resolution}};
+          failed.params = {{"re", re}, {"lbm_cells_per_diameter", p.resolutionAt(re)}};
           failed.metrics["stopped"] = 1.0;
           out.cases.push_back(failed);
           stops << "\n**Re = " << re << ", DEM-" << (method == "pnm" ? "PNM" : "LBM") << " stopped:** `"
@@ -138,8 +143,9 @@ public:
           const RunResult* r = &(*m)->run;
           const FlowPoint& mflow = (*m)->flow;
           CaseResult c = costCase(*r, "Re=" + reLabel(re) + " " + r->method);
-          c.params = {
-              {"re", re}, {"viscosity_pa_s", mflow.viscosity}, {"lbm_cells_per_diameter", p.resolution}};
+          c.params = {{"re", re},
+                      {"viscosity_pa_s", mflow.viscosity},
+                      {"lbm_cells_per_diameter", p.resolutionAt(re)}};
           c.metrics["force_to_buoyant_weight"] = r->meanForceZ / cell.buoyantWeight();
           c.metrics["vprime_std"] = stdev(fluctuation(r->vzRelative));
           c.metrics["vprime_std_core"] = coreSpread(*r, cell.side());
@@ -197,7 +203,7 @@ public:
                     {"fluid_density", mflow.density},
                     {"nominal_superficial_slip_m_s", mflow.superficialSlip},
                     {"relaxation_time_s", mflow.relaxationTime},
-                    {"lbm_cells_per_diameter", p.resolution},
+                    {"lbm_cells_per_diameter", p.resolutionAt(re)},
                     {"particles", static_cast<double>(packing.size())},
                     {"porosity", eps0}};
         c.metrics["force_to_buoyant_weight"] = r->meanForceZ / cell.buoyantWeight();
@@ -219,9 +225,10 @@ public:
           putEstimate(c, "force_rel_error", pc.forceRel);
           putEstimate(c, "permeability_rel_error", pc.permeabilityRel);
           c.metrics["pdf_bins"] = static_cast<double>(pc.a.density.size());
-          c.reference = ReferenceValue{
-              lbm.apparentPermeability,
-              fmt::format("DEM-LBM apparent permeability (m^2), same cell, {:g} cells/d_p", p.resolution)};
+          c.reference =
+              ReferenceValue{lbm.apparentPermeability,
+                             fmt::format("DEM-LBM apparent permeability (m^2), same cell, {:g} cells/d_p",
+                                         p.resolutionAt(re))};
         }
         out.cases.push_back(c);
         md << runRow(re, mflow, cell, *r, c);

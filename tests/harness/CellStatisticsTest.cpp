@@ -8,10 +8,12 @@
 
 #include "dem/Packing.hpp"
 #include "harness/comparison/CellMethods.hpp"
+#include "harness/suites/PeriodicCellParts.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <string>
@@ -231,4 +233,23 @@ TEST(CellStatistics, CellSceneTakesASecondSeed) {
   ASSERT_EQ(s.particles.size(), p.size());
   EXPECT_EQ(s.particles[0].position.x, p.centre[0].x);
   EXPECT_NE(p.centre[0].x, cellPacking(CellParameters{}).centre[0].x);
+}
+
+// The quick plan's per-Re LBM resolution (cases/periodic_cell/suite.toml [lbm] quick_fine_re): the
+// declared Re at quick_fine_resolution, the others at the quick 8 cells/d; full mode 40 everywhere;
+// PERIODIC_CELL_N one resolution for all.
+TEST(CellStatistics, QuickPlanRunsTheDeclaredReAtTheFineResolution) {
+  unsetenv("PERIODIC_CELL_N");
+  const auto quick = harness::periodic_cell::parametersFor(true);
+  ASSERT_FALSE(quick.fineResolutionRe.empty());
+  EXPECT_EQ(quick.fineResolution, 12.0);
+  EXPECT_EQ(quick.resolutionAt(1.0), 12.0);
+  EXPECT_EQ(quick.resolutionAt(10.0), 8.0);
+  EXPECT_EQ(quick.resolutionAt(100.0), 8.0);
+  EXPECT_EQ(harness::periodic_cell::parametersFor(false).resolutionAt(1.0), 40.0);
+  setenv("PERIODIC_CELL_N", "16", 1);
+  const auto knob = harness::periodic_cell::parametersFor(true);
+  unsetenv("PERIODIC_CELL_N");
+  EXPECT_EQ(knob.resolutionAt(1.0), 16.0);
+  EXPECT_EQ(knob.resolutionAt(10.0), 16.0);
 }
