@@ -159,12 +159,19 @@ void addCorrelationPart(const SuiteContext& context, const std::vector<Simulated
   std::vector<const SimulatedUmb*> ours3;
   std::ostringstream steps;
   if (!simulated.empty()) {
+    const SimulatedUmb& f = simulated.front();
     md << "### u_mb measured in simulation (velocity ramp, ExpandedBedUmb.cpp)\n\n"
-          "| table, case | u_mb paper (cm/s) | ours (cm/s) at sigma > "
-       << num(simulated.front().threshold)
-       << " | at half / double threshold | eps_mb paper / ours | Eq. 11 at our eps_mb (cm/s) | deviation "
-          "from paper | "
-          "wall (s) |\n|---|---|---|---|---|---|---|---|\n";
+          "Grid u_k = u_mf x "
+       << num(f.gridRatio)
+       << "^k from our own u_mf (the packed bed's dP at 0.2 cm/s, Darcy-scaled to its weight per area); "
+          "the onset is interpolated between the last step with sigma <= "
+       << num(f.threshold)
+       << " and the first above it, so its resolution is one grid ratio. Per powder the mean over "
+       << f.ramps.size()
+       << " deposition seeds and their range.\n\n"
+          "| table, case | u_mb paper (cm/s) | ours, mean (range over seeds) | at half / double threshold | "
+          "eps_mb paper / ours (range) | our u_mf (cm/s) | Eq. 11 at our eps_mb (cm/s) | deviation from "
+          "paper | CPU (s) |\n|---|---|---|---|---|---|---|---|---|\n";
   }
   for (const SimulatedUmb& r : simulated) {
     const UmbCase& c = r.input;
@@ -181,34 +188,46 @@ void addCorrelationPart(const SuiteContext& context, const std::vector<Simulated
     CaseResult k;
     k.name = "umb simulated: Table " + std::to_string(c.table) + " case " + std::to_string(c.caseNo);
     k.method = "pnm";
-    k.params = {{"hamaker_j", c.hamaker}, {"diameter_m", c.diameter}, {"density_kg_m3", c.density}};
+    k.params = {{"hamaker_j", c.hamaker},
+                {"diameter_m", c.diameter},
+                {"density_kg_m3", c.density},
+                {"seeds", static_cast<double>(r.ramps.size())}};
     k.metrics = {{"umb_m_s", r.umb},
+                 {"umb_min_over_seeds_m_s", r.umbMin},
+                 {"umb_max_over_seeds_m_s", r.umbMax},
                  {"eps_mb", r.epsMb},
+                 {"umf_m_s", r.umf},
                  {"umb_half_threshold_m_s", r.umbLowThreshold},
                  {"umb_double_threshold_m_s", r.umbHighThreshold},
-                 {"threshold_sigma_porosity", r.threshold}};
+                 {"threshold_sigma_porosity", r.threshold},
+                 {"grid_ratio", r.gridRatio}};
     k.reference = ReferenceValue{c.umbReference, src + ", Table " + std::to_string(c.table)};
     k.tolerance = 0.20; // the target: within 20 % of the paper's u_mb (the network changed since)
     k.pass = found && std::abs(r.umb / c.umbReference - 1.0) <= 0.20;
     k.wall_s = r.wall_s;
+    k.cpu_s = r.cpu_s;
     out.cases.push_back(k);
     md << "| " << c.table << ", " << c.caseNo << " | " << num(100 * c.umbReference, 3) << " | "
-       << num(100 * r.umb, 3) << " | " << num(100 * r.umbLowThreshold, 3) << " / "
-       << num(100 * r.umbHighThreshold, 3) << " | " << c.epsReference << " / " << num(r.epsMb, 3) << " | "
-       << num(100 * eq11, 3) << " | "
+       << num(100 * r.umb, 3) << " (" << num(100 * r.umbMin, 3) << "-" << num(100 * r.umbMax, 3) << ") | "
+       << num(100 * r.umbLowThreshold, 3) << " / " << num(100 * r.umbHighThreshold, 3) << " | "
+       << c.epsReference << " / " << num(r.epsMb, 3) << " (" << num(r.epsMin, 3) << "-" << num(r.epsMax, 3)
+       << ") | " << num(100 * r.umf, 3) << " | " << num(100 * eq11, 3) << " | "
        << (found ? num(100 * (r.umb / c.umbReference - 1.0), 3) + " %" : std::string("no onset")) << " | "
-       << num(r.wall_s, 3) << " |\n";
-    steps << "| " << c.table << ", " << c.caseNo << " |";
-    for (std::size_t k = 0; k < r.velocity.size(); ++k)
-      steps << " " << num(100 * r.velocity[k], 3) << ": " << num(r.meanPorosity[k], 3) << " / "
-            << num(r.sigma[k], 2) << (k + 1 < r.velocity.size() ? ";" : "");
-    steps << " |\n";
+       << num(r.cpu_s, 3) << " |\n";
+    for (const UmbRamp& p : r.ramps) {
+      steps << "| " << c.table << ", " << c.caseNo << " | " << p.seed << " | " << num(100 * p.onset.lo, 3)
+            << "-" << num(100 * p.onset.hi, 3) << " | " << p.stoppedBy << " |";
+      for (std::size_t i = 0; i < p.velocity.size(); ++i)
+        steps << " " << num(100 * p.velocity[i], 3) << ": " << num(p.meanPorosity[i], 3) << " / "
+              << num(p.sigma[i], 2) << (i + 1 < p.velocity.size() ? ";" : "");
+      steps << " |\n";
+    }
   }
   if (!simulated.empty())
-    md << "\nPer ramp step, u (cm/s): mean porosity / its standard deviation over the second half of the "
-          "hold "
-          "(the indicator; a blown-out step has no samples, sigma = inf):\n\n| table, case | steps "
-          "|\n|---|---|\n"
+    md << "\nPer ramp: the onset's bracket (cm/s), why the ramp stopped, and per step u (cm/s): mean "
+          "porosity / its standard deviation over the second half of the hold (the indicator; a "
+          "blown-out step has no samples, sigma = inf):\n\n| table, case | seed | bracket | stopped by | "
+          "steps |\n|---|---|---|---|---|\n"
        << steps.str() << "\n";
   if (!simulated.empty()) {
     CaseResult k;

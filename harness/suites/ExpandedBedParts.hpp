@@ -5,8 +5,10 @@
 //                               on a calibration set and judged on Table 3 only, the parity plot
 //                               with the +-10 % band (Figs. 15-16), and the regular tetrahedron
 //                               behind Eqs. 12-14 against the printed fits.
-//   ExpandedBedUmb.cpp          u_mb measured in simulation: a velocity ramp per powder, bubbling
-//                               onset by the porosity's temporal fluctuation.
+//   ExpandedBedUmb.cpp          u_mb measured in simulation: a velocity ramp per powder and seed on
+//                               a grid from our own u_mf, bubbling onset by the porosity's temporal
+//                               fluctuation, interpolated between the bracketing steps.
+//   ExpandedBedStability.cpp    "stabilises": a window's drift by a trend test, its scatter reported.
 //   ExpandedBedAnalysis.*       the measurements on one state of the bed (pure functions).
 //   ExpandedBedFigures.cpp      the snapshot figures (paper Figs. 8 and 11) drawn from the CSVs.
 #pragma once
@@ -40,16 +42,56 @@ struct UmbCase {
   double umbReference = 0.0; // m/s, the paper's u_mb (Table 2) or u_mb,sim (Table 3)
   double epsReference = 0.0; // the paper's eps_mb
 };
+// The bubbling onset on a ramp's grid: the first step whose sigma exceeds `threshold`, or the
+// blown-out step (blownOut >= 0), brackets it with the step before (lo, hi); umb is interpolated
+// linearly in (log u, log sigma) between the two (the geometric midpoint when the upper step blew
+// out). step -1: no onset in the ramp; step 0: at or below the first step (lo and umb NaN).
+struct Onset {
+  double umb = NAN, lo = NAN, hi = NAN;
+  int step = -1;
+};
+Onset bubblingOnset(const std::vector<double>& velocity, const std::vector<double>& sigma, int blownOut,
+                    double threshold);
+
+// One ramp (one deposition seed) of ExpandedBedUmb.cpp.
+struct UmbRamp {
+  unsigned seed = 0;
+  double umf = NAN;                                  // m/s, from the packed bed's dP at the probe
+  std::vector<double> velocity, meanPorosity, sigma; // per ramp step
+  int blownOut = -1;                                 // the step whose bed left the box
+  std::string stoppedBy;
+  Onset onset, onsetLow, onsetHigh; // at the threshold, half and double it
+  double epsMb = NAN;
+  double cpu_s = 0.0, wall_s = 0.0;
+};
+// One powder over its seeds: means, and the range of u_mb and eps_mb over the seeds (NaN when a
+// seed found no onset).
 struct SimulatedUmb {
   UmbCase input;
-  std::vector<double> velocity, meanPorosity, sigma; // per ramp step
-  double threshold = 0.0;                            // on sigma
-  double umb = NAN, epsMb = NAN;                     // at the threshold; NaN: no onset in the ramp
-  double umbLowThreshold = NAN, umbHighThreshold = NAN;
-  double wall_s = 0.0;
+  std::vector<UmbRamp> ramps;
+  double threshold = 0.0, gridRatio = 0.0; // on sigma; u_{k+1} / u_k
+  double umb = NAN, umbMin = NAN, umbMax = NAN, epsMb = NAN, epsMin = NAN, epsMax = NAN;
+  double umbLowThreshold = NAN, umbHighThreshold = NAN, umf = NAN;
+  double cpu_s = 0.0, wall_s = 0.0;
 };
-// The ramp of ExpandedBedUmb.cpp (quick: shorter holds).
-SimulatedUmb simulateUmb(const UmbCase& c, bool quick, int threads);
+UmbRamp simulateUmbRamp(const UmbCase& c, bool quick, int threads, unsigned seed);
+SimulatedUmb combineSeeds(const UmbCase& c, std::vector<UmbRamp> ramps);
+// The ramps of ExpandedBedUmb.cpp for each seed (quick: shorter holds), combined.
+SimulatedUmb simulateUmb(const UmbCase& c, bool quick, int threads, const std::vector<unsigned>& seeds);
+
+// Stability of a window of a time series (ExpandedBedStability.cpp): drift judged by a trend test
+// corrected for autocorrelation, the scatter reported.
+struct WindowStability {
+  std::size_t samples = 0;
+  double span = 0.0, mean = 0.0, meanHalfWidth = 0.0; // the window mean and its 95 % half-width
+  double scatter = 0.0, sd = 0.0;                     // max - min and the standard deviation
+  double slope = 0.0, slopeLo = 0.0, slopeHi = 0.0;   // per second, 95 % interval
+  double effectiveSamples = 0.0;
+  double driftBound = 0.0; // max(|slopeLo|, |slopeHi|) x span; inf when the interval is unbounded
+  bool noDrift = false;    // the interval contains 0 and is bounded
+  bool stable = false;     // noDrift and driftBound <= tolerance
+};
+WindowStability windowStability(const std::vector<double>& t, const std::vector<double>& y, double tolerance);
 
 // Appends the correlation and tetrahedron cases, plots and markdown to `result`; `simulated` are our
 // own u_mb runs (Table 2 ones are the calibration set of the refit, Table 3 ones its judges).

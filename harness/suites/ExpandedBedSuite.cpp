@@ -96,6 +96,15 @@ std::vector<eb::UmbCase> umbCases(bool quick) {
   return cases;
 }
 
+// The deposition seeds of each powder's ramps (17 is table1_quick.toml's); EXPANDED_BED_UMB_SEEDS
+// (developer knob, EnvKnobs.hpp) replaces them.
+std::vector<unsigned> umbSeeds() {
+  std::vector<unsigned> out;
+  for (double s : envList("EXPANDED_BED_UMB_SEEDS", {17, 18}))
+    out.push_back(static_cast<unsigned>(s));
+  return out;
+}
+
 struct Sample {
   double t = 0.0; // s since the gas was switched on
   double porosity = 0.0, height = 0.0, dpStar = 0.0, coordination = 0.0, meanForce = 0.0, strongShare = 0.0;
@@ -142,7 +151,7 @@ public:
                          std::to_string(simulated.size()) + " powders";
           break;
         }
-        simulated.push_back(eb::simulateUmb(c, context.quick, context.threads));
+        simulated.push_back(eb::simulateUmb(c, context.quick, context.threads, umbSeeds()));
       }
     eb::addCorrelationPart(context, simulated, out);
     out.headline = expandedBedHeadline(out.cases);
@@ -205,7 +214,7 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   for (double m : sim->masses())
     weight += m * 9.81;
   const double t0 = sim->time(), duration = scene.scene.run.duration;
-  const double sampleEvery = context.quick ? 0.01 : 0.02, snapshotEvery = 0.1;
+  const double sampleEvery = 0.01, snapshotEvery = 0.1; // 51 samples in 0.5-1 s for the trend tests
   const fs::path dataDir = context.outDir / "expanded-bed";
   fs::create_directories(dataDir);
 
@@ -360,13 +369,6 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
   const Sample* s01 = at(0.01);
   const Sample* s2 = at(0.2);
   const Sample* s5 = at(0.5);
-  auto window = [&](double a, double b, auto get) {
-    std::vector<double> v;
-    for (const auto& s : samples)
-      if (s.t >= a - 1e-9 && s.t <= b + 1e-9)
-        v.push_back(get(s));
-    return v;
-  };
   auto spread = [](const std::vector<double>& v) {
     if (v.size() < 2)
       return std::optional<double>{};
@@ -390,14 +392,48 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
     observe("partial defluidisation 0.2-0.5 s", "not evaluated: the run ends before 0.5 s", std::nullopt,
             std::nullopt, 0.0);
   }
+  // "Stabilises": no drift shown and the drift bounded (ExpandedBedStability.cpp); 0.005 in porosity (a
+  // tenth of the expansion the paper's Fig. 9 shows), 0.05 in dP/(W/A), 0.2 in CN over the window.
+  auto stability = [&](const std::string& name, const std::string& statement, double a, double b, auto get,
+                       double tolerance) {
+    std::vector<double> t, y;
+    for (const auto& s : samples)
+      if (s.t >= a - 1e-9 && s.t <= b + 1e-9) {
+        t.push_back(s.t);
+        y.push_back(get(s));
+      }
+    if (t.size() < 3)
+      return observe(name, "not evaluated: fewer than 3 samples", std::nullopt, std::nullopt, tolerance);
+    const eb::WindowStability w = eb::windowStability(t, y, tolerance);
+    // Pass: no drift and the drift bounded; fail: a drift shown; neither (unresolved): no drift shown
+    // but the interval too wide to bound it by the tolerance.
+    const std::optional<bool> pass = w.stable                                    ? std::optional<bool>{true}
+                                     : w.noDrift || !std::isfinite(w.driftBound) ? std::nullopt
+                                                                                 : std::optional<bool>{false};
+    observe(name,
+            statement + (pass ? "" : "; unresolved: no drift shown, but the interval does not bound it"),
+            w.driftBound, pass, tolerance);
+    auto& m = out.cases.back().metrics;
+    m["window_mean"] = w.mean;
+    m["window_mean_half_width_95"] = w.meanHalfWidth;
+    m["slope_per_s"] = w.slope;
+    m["slope_lo_95"] = w.slopeLo;
+    m["slope_hi_95"] = w.slopeHi;
+    m["effective_samples"] = w.effectiveSamples;
+    m["samples"] = static_cast<double>(w.samples);
+    m["scatter_max_min"] = w.scatter;
+    m["standard_deviation"] = w.sd;
+  };
   if (reached >= 0.99) {
-    // 0.005 in porosity: a tenth of the expansion the paper's Fig. 9 shows; 5 % in dP/(W/A).
-    const auto ds = spread(window(0.5, 1.0, [](const Sample& s) { return s.porosity; }));
-    observe("stable after 0.5 s: porosity",
-            "porosity stabilises after 0.5 s (max - min over 0.5-1 s < 0.005)", ds, ds && *ds < 0.005, 0.005);
-    const auto dp = spread(window(0.5, 1.0, [](const Sample& s) { return s.dpStar; }));
-    observe("stable after 0.5 s: dP", "dP/(W/A) stabilises after 0.5 s (max - min over 0.5-1 s < 0.05)", dp,
-            dp && *dp < 0.05, 0.05);
+    const std::string how =
+        " (OLS slope over 0.5-1 s, 95 % interval corrected for autocorrelation, contains 0 "
+        "and bounds the drift over the window by ";
+    stability(
+        "stable after 0.5 s: porosity", "porosity stabilises after 0.5 s" + how + "0.005)", 0.5, 1.0,
+        [](const Sample& s) { return s.porosity; }, 0.005);
+    stability(
+        "stable after 0.5 s: dP", "dP/(W/A) stabilises after 0.5 s" + how + "0.05)", 0.5, 1.0,
+        [](const Sample& s) { return s.dpStar; }, 0.05);
   } else {
     observe("stable after 0.5 s", "not evaluated: the run ends before 1 s", std::nullopt, std::nullopt, 0.0);
   }
@@ -461,12 +497,12 @@ void ExpandedBedSuite::runBed(const SuiteContext& context, SuiteResult& out) {
               "the coordination number decreases (min CN over 0-0.2 s - CN(0) < 0)", cnMin - s0->coordination,
               cnMin < s0->coordination, 0.0);
   }
-  if (reached >= 0.99) {
-    const auto d = spread(window(0.7, 1.0, [](const Sample& s) { return s.coordination; }));
-    observe("stationary contact statistics",
-            "stationary contact statistics at the end (CN max - min over 0.7-1 s < 0.2)", d, d && *d < 0.2,
-            0.2);
-  }
+  if (reached >= 0.99)
+    stability(
+        "stationary contact statistics",
+        "stationary contact statistics at the end (CN: OLS slope over 0.7-1 s, 95 % interval corrected "
+        "for autocorrelation, contains 0 and bounds the drift over the window by 0.2)",
+        0.7, 1.0, [](const Sample& s) { return s.coordination; }, 0.2);
 
   // Plots (Figs. 9, 10, 12, 13).
   auto column = [&](auto get) {

@@ -1,26 +1,37 @@
-// ExpandedBedUmb: u_mb measured in simulation (the expanded-bed suite, issue 17 item 4; paper
-// section 3.3, Tables 2 and 3). Declared in ExpandedBedParts.hpp.
+// ExpandedBedUmb: u_mb measured in simulation (the expanded-bed suite, issue 17; paper section 3.3,
+// Tables 2 and 3). Declared in ExpandedBedParts.hpp.
 //
-// Per powder (H_a, d_p, rho_p) the quick bed of cases/expanded_bed/table1_quick.toml (583 beads,
-// 6 x 3 x 45 d_p, scaled with d_p) is deposited with the gas off, then the prescribed superficial
-// velocity is ramped in steps u_k = f_k u_ref (f_k = 0.5 ... 1.6, u_ref the paper's u_mb of that case),
-// each held for `hold` seconds. Over the second half of each hold the bed porosity (ExpandedBedAnalysis)
-// is sampled every 1 ms; its standard deviation sigma_k is the bubbling indicator.
-// Criterion: the onset of bubbling is the first step whose sigma_k exceeds the threshold
-// (kSigma = 0.004: 5-9x the sigma of the expanded bed at 0.5-0.7 u_ref, 0.00045-0.00088 measured in the
-// quick ramps of Table 2 cases 1 and 5; docs/expanded_bed.md) or whose bed leaves the box (a blow-out
-// stops the coupled run with dem::InstabilityError); u_mb is that step's velocity and eps_mb the mean
-// porosity of the step before it (the last expanded state). Sensitivity: the onset is reported
-// again for kSigma / 2 and 2 kSigma.
+// Per powder (H_a, d_p, rho_p) and per deposition seed, the quick bed of
+// cases/expanded_bed/table1_quick.toml (583 beads, 6 x 3 x 45 d_p, scaled with d_p) is deposited
+// with the gas off. The ramp's grid is placed by the run itself, never by the paper's u_mb or Eq. 11
+// (the values it is judged against):
+// - our u_mf: one exchange at the fixed probe velocity u_probe = 0.2 cm/s gives the packed bed's
+//   dP; in the viscous (Darcy) regime dP is proportional to U, so u_mf = u_probe (W/A) / dP with
+//   W = N m_p g, A the box cross-section (the velocity at which the packed bed's dP equals its weight
+//   per area; Kunii & Levenspiel 1991, Fluidization Engineering, ch. 3, Eq. 1);
+// - the steps u_k = u_mf r^k, r = 1.1, k = 0 ... 29, each held for `hold` seconds; over the second
+//   half of each hold the bed porosity (ExpandedBedAnalysis) is sampled every 1 ms, and its standard
+//   deviation sigma_k is the bubbling indicator. The ramp stops at the first step above twice the
+//   threshold (the sensitivity's upper end) or when the bed leaves the box (dem::InstabilityError).
+// Criterion (bubblingOnset): the onset lies between the last step at or below the threshold
+// kSigma = 0.004 and the first step above it (or the blown-out step); u_mb is interpolated there
+// linearly in (log u, log sigma) (the geometric midpoint of the bracket for a blow-out), so its
+// resolution is the bracket, one grid ratio (10 %, +-5 % about the midpoint). kSigma is 5-9x the
+// sigma floor of the expanded bed (0.00045-0.00088) measured in the first quick ramps
+// (docs/expanded_bed.md); the onset is reported again for kSigma / 2 and 2 kSigma. eps_mb is the
+// mean porosity of the last step at or below the threshold (the last expanded state).
+// The seeds' u_mb are combined as their mean and their range (combineSeeds).
 #include "dem/Simulation.hpp"
 #include "dempnm/PnmFluidModel.hpp"
 #include "harness/Builder.hpp"
+#include "harness/Interrupt.hpp"
 #include "harness/suites/CaseFiles.hpp"
 #include "harness/suites/ExpandedBedAnalysis.hpp"
 #include "harness/suites/ExpandedBedParts.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 namespace harness::expanded_bed {
@@ -28,6 +39,9 @@ namespace harness::expanded_bed {
 namespace {
 
 constexpr double kSigma = 0.004;
+constexpr double kProbeVelocity = 2e-3; // m/s
+constexpr double kGridRatio = 1.1;
+constexpr int kMaxSteps = 30;
 
 std::string literal(double v) {
   std::ostringstream o;
@@ -39,26 +53,51 @@ std::string literal(double v) {
   return s;
 }
 
-// The step index of the first sigma above `threshold` (or the blow-out step), -1 if none.
-int onsetStep(const std::vector<double>& sigma, int blownOut, double threshold) {
-  for (std::size_t k = 0; k < sigma.size(); ++k)
-    if (sigma[k] > threshold)
-      return static_cast<int>(k);
-  return blownOut;
+double cpuSeconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
 } // namespace
 
-SimulatedUmb simulateUmb(const UmbCase& c, bool quick, int threads) {
+Onset bubblingOnset(const std::vector<double>& velocity, const std::vector<double>& sigma, int blownOut,
+                    double threshold) {
+  Onset o;
+  int k = blownOut;
+  for (std::size_t i = 0; i < sigma.size() && (blownOut < 0 || static_cast<int>(i) < blownOut); ++i)
+    if (sigma[i] > threshold) {
+      k = static_cast<int>(i);
+      break;
+    }
+  if (k < 0)
+    return o; // no onset within the ramp
+  o.step = k;
+  o.hi = velocity[static_cast<std::size_t>(k)];
+  if (k == 0)
+    return o; // at or below the first step: not resolved
+  const auto km = static_cast<std::size_t>(k - 1);
+  o.lo = velocity[km];
+  const double sLo = sigma[km], sHi = sigma[static_cast<std::size_t>(k)];
+  if (k == blownOut || !std::isfinite(sHi) || !(sLo > 0.0)) {
+    o.umb = std::sqrt(o.lo * o.hi);
+    return o;
+  }
+  const double f = (std::log(threshold) - std::log(sLo)) / (std::log(sHi) - std::log(sLo));
+  o.umb = std::exp(std::log(o.lo) + f * (std::log(o.hi) - std::log(o.lo)));
+  return o;
+}
+
+UmbRamp simulateUmbRamp(const UmbCase& c, bool quick, int threads, unsigned seed) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = cpuSeconds();
   const double d = c.diameter;
   const SceneOverrideList overrides = {
       {"domain.hi", "[" + literal(6 * d) + ", " + literal(3 * d) + ", " + literal(45 * d) + "]"},
       {"walls.2.point", "[" + literal(6 * d) + ", 0.0, 0.0]"},
       {"particles.0.radius", literal(0.5 * d)},
+      {"particles.0.seed", std::to_string(seed)},
       {"materials.0.density", literal(c.density)},
       {"van_der_waals.hamaker", literal(c.hamaker)},
-      {"pnm.superficial_velocity", literal(0.5 * c.umbReference)},
+      {"pnm.superficial_velocity", literal(kProbeVelocity)},
       {"pnm.pressure_drop", literal(0.58 * c.density * 9.81 * 29 * d)}};
   const SceneFile scene = loadCaseFile("expanded_bed/table1_quick.toml", overrides);
   std::unique_ptr<dem::Simulation> sim = buildSimulation(scene.scene, {threads});
@@ -72,25 +111,32 @@ SimulatedUmb simulateUmb(const UmbCase& c, bool quick, int threads) {
   dempnm::PnmFluidModel* model = owned.get();
   sim->setFluidModel(std::move(owned));
 
-  SimulatedUmb out;
-  out.input = c;
+  UmbRamp out;
+  out.seed = seed;
+  const dem::Box box = scene.scene.domain.box;
+  double weight = 0.0;
+  for (double m : sim->masses())
+    weight += m * 9.81;
+  sim->step(); // the first exchange: the packed bed at the probe velocity
+  out.umf = kProbeVelocity * (weight / (box.size().x * box.size().y)) / model->pressureDrop();
+
   const double hold = quick ? 0.03 : 0.08;
-  const std::vector<double> factors = {0.5, 0.7, 0.85, 1.0, 1.15, 1.3, 1.6};
-  int blownOut = -1;
-  for (std::size_t k = 0; k < factors.size() && blownOut < 0; ++k) {
-    const double u = factors[k] * c.umbReference;
+  for (int k = 0; k < kMaxSteps && out.blownOut < 0; ++k) {
+    if (interruptRequested()) {
+      out.stoppedBy = "a signal";
+      break;
+    }
+    const double u = out.umf * std::pow(kGridRatio, k);
     model->setSuperficialVelocity(u);
     std::vector<double> eps;
     try {
       sim->runFor(0.5 * hold);
       sim->runFor(
           0.5 * hold,
-          [&](const dem::Simulation& s) {
-            eps.push_back(bedState(s.packing(), scene.scene.domain.box.lo.z).porosity);
-          },
-          1e-3);
+          [&](const dem::Simulation& s) { eps.push_back(bedState(s.packing(), box.lo.z).porosity); }, 1e-3);
     } catch (const dem::InstabilityError&) {
-      blownOut = static_cast<int>(k);
+      out.blownOut = k;
+      out.stoppedBy = "the bed left the box";
     }
     double mean = 0.0, var = 0.0;
     for (double e : eps)
@@ -98,21 +144,68 @@ SimulatedUmb simulateUmb(const UmbCase& c, bool quick, int threads) {
     for (double e : eps)
       var += (e - mean) * (e - mean) / static_cast<double>(eps.size());
     out.velocity.push_back(u);
-    out.meanPorosity.push_back(eps.empty() ? NAN : mean);
-    out.sigma.push_back(eps.empty() ? INFINITY : std::sqrt(var));
+    out.meanPorosity.push_back(out.blownOut >= 0 || eps.empty() ? NAN : mean);
+    out.sigma.push_back(out.blownOut >= 0 || eps.empty() ? INFINITY : std::sqrt(var));
+    if (out.sigma.back() > 2.0 * kSigma) {
+      if (out.stoppedBy.empty())
+        out.stoppedBy = "sigma above twice the threshold";
+      break;
+    }
   }
-  auto fill = [&](double threshold, double& umb, double& epsMb) {
-    const int k = onsetStep(out.sigma, blownOut, threshold);
-    umb = k >= 0 ? out.velocity[k] : NAN;
-    epsMb = k > 0 ? out.meanPorosity[k - 1] : NAN;
-  };
-  double ignored = 0.0;
-  fill(kSigma, out.umb, out.epsMb);
-  fill(0.5 * kSigma, out.umbLowThreshold, ignored);
-  fill(2.0 * kSigma, out.umbHighThreshold, ignored);
-  out.threshold = kSigma;
+  if (out.stoppedBy.empty())
+    out.stoppedBy = "the end of the grid";
+  out.onset = bubblingOnset(out.velocity, out.sigma, out.blownOut, kSigma);
+  out.onsetLow = bubblingOnset(out.velocity, out.sigma, out.blownOut, 0.5 * kSigma);
+  out.onsetHigh = bubblingOnset(out.velocity, out.sigma, out.blownOut, 2.0 * kSigma);
+  out.epsMb = out.onset.step > 0 ? out.meanPorosity[static_cast<std::size_t>(out.onset.step - 1)] : NAN;
+  out.cpu_s = cpuSeconds() - cpuStart;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+SimulatedUmb combineSeeds(const UmbCase& c, std::vector<UmbRamp> ramps) {
+  SimulatedUmb out;
+  out.input = c;
+  out.ramps = std::move(ramps);
+  out.threshold = kSigma;
+  out.gridRatio = kGridRatio;
+  auto meanOf = [&](auto get, double* lo, double* hi) -> double {
+    double sum = 0.0;
+    double a = INFINITY, b = -INFINITY;
+    for (const UmbRamp& r : out.ramps) {
+      const double v = get(r);
+      if (!std::isfinite(v))
+        return NAN;
+      sum += v;
+      a = std::min(a, v);
+      b = std::max(b, v);
+    }
+    if (lo)
+      *lo = a;
+    if (hi)
+      *hi = b;
+    return out.ramps.empty() ? NAN : sum / static_cast<double>(out.ramps.size());
+  };
+  out.umb = meanOf([](const UmbRamp& r) { return r.onset.umb; }, &out.umbMin, &out.umbMax);
+  out.epsMb = meanOf([](const UmbRamp& r) { return r.epsMb; }, &out.epsMin, &out.epsMax);
+  out.umbLowThreshold = meanOf([](const UmbRamp& r) { return r.onsetLow.umb; }, nullptr, nullptr);
+  out.umbHighThreshold = meanOf([](const UmbRamp& r) { return r.onsetHigh.umb; }, nullptr, nullptr);
+  out.umf = meanOf([](const UmbRamp& r) { return r.umf; }, nullptr, nullptr);
+  for (const UmbRamp& r : out.ramps) {
+    out.wall_s += r.wall_s;
+    out.cpu_s += r.cpu_s;
+  }
+  return out;
+}
+
+SimulatedUmb simulateUmb(const UmbCase& c, bool quick, int threads, const std::vector<unsigned>& seeds) {
+  std::vector<UmbRamp> ramps;
+  for (unsigned s : seeds) {
+    if (interruptRequested())
+      break;
+    ramps.push_back(simulateUmbRamp(c, quick, threads, s));
+  }
+  return combineSeeds(c, std::move(ramps));
 }
 
 } // namespace harness::expanded_bed

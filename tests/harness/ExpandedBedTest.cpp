@@ -10,6 +10,12 @@
 // - Dijkstra and the paper's recursive depth-first search find the same shortest bottom-to-top
 //   path length on a small bed's pore graph (the cross-check the issue asks for);
 // - the quasi-static pore pressure of a fixed bed is linear in height (R^2 > 0.98);
+// - the u_mb onset (bubblingOnset) is bracketed by the steps either side of the threshold and
+//   interpolated in (log u, log sigma); a blown-out step gives the bracket's geometric midpoint; the
+//   seeds combine to their mean and range, NaN when one found no onset;
+// - windowStability: an AR(1) series about a level whose max - min exceeds the tolerance is stable,
+//   the same series with a drift of twice the tolerance over the window shows the drift, a noisier
+//   one shows none but cannot bound it (unresolved), and a 3-sample series is not stable;
 // - the snapshot figures (Figs. 8 and 11): the throat CSV holds one row per throat of the network
 //   view with |q| / A_f, and both figure kinds are drawn into a PNG from their CSVs.
 #include "dem/PackingGenerator.hpp"
@@ -26,6 +32,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -85,6 +92,72 @@ TEST(UmbCommand, TetrahedronReportsPrintedFits) {
     EXPECT_GE(j[q]["r_squared_printed_fit"].get<double>(), 0.98) << q;
     EXPECT_LE(j[q]["max_rel_deviation_printed_fit"].get<double>(), 0.03) << q;
   }
+}
+
+TEST(ExpandedBed, BubblingOnsetIsInterpolatedBetweenTheBracketingSteps) {
+  const std::vector<double> u = {1.0, 1.1, 1.21, 1.331};
+  const eb::Onset o = eb::bubblingOnset(u, {0.001, 0.002, 0.008, 0.01}, -1, 0.004);
+  EXPECT_EQ(o.step, 2);
+  EXPECT_DOUBLE_EQ(o.lo, 1.1);
+  EXPECT_DOUBLE_EQ(o.hi, 1.21);
+  EXPECT_NEAR(o.umb, std::sqrt(1.1 * 1.21), 1e-12); // log 0.004 is the midpoint of log 0.002, log 0.008
+  const eb::Onset nearer = eb::bubblingOnset(u, {0.001, 0.0039, 0.008, 0.01}, -1, 0.004);
+  EXPECT_GT(nearer.umb, 1.1);
+  EXPECT_LT(nearer.umb, 1.11);
+  const eb::Onset blown = eb::bubblingOnset({1.0, 1.1, 1.21}, {0.001, 0.002, INFINITY}, 2, 0.004);
+  EXPECT_EQ(blown.step, 2);
+  EXPECT_NEAR(blown.umb, std::sqrt(1.1 * 1.21), 1e-12);
+  const eb::Onset none = eb::bubblingOnset(u, {0.001, 0.002, 0.003, 0.0035}, -1, 0.004);
+  EXPECT_EQ(none.step, -1);
+  EXPECT_TRUE(std::isnan(none.umb));
+  const eb::Onset first = eb::bubblingOnset(u, {0.005, 0.006, 0.008, 0.01}, -1, 0.004);
+  EXPECT_EQ(first.step, 0);
+  EXPECT_TRUE(std::isnan(first.umb));
+  EXPECT_DOUBLE_EQ(first.hi, 1.0);
+
+  eb::UmbRamp a, b;
+  a.onset.umb = 0.010;
+  a.epsMb = 0.45;
+  b.onset.umb = 0.012;
+  b.epsMb = 0.47;
+  const eb::SimulatedUmb both = eb::combineSeeds({}, {a, b});
+  EXPECT_NEAR(both.umb, 0.011, 1e-15);
+  EXPECT_DOUBLE_EQ(both.umbMin, 0.010);
+  EXPECT_DOUBLE_EQ(both.umbMax, 0.012);
+  EXPECT_NEAR(both.epsMb, 0.46, 1e-15);
+  b.onset.umb = NAN;
+  EXPECT_TRUE(std::isnan(eb::combineSeeds({}, {a, b}).umb));
+}
+
+TEST(ExpandedBed, StabilityJudgesTheDriftNotTheScatter) {
+  // 51 samples over 0.5-1 s (the suite's 0.01 s sampling), AR(1) noise about 1.
+  auto series = [](double sd, double drift) {
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> noise(0.0, sd);
+    std::vector<double> t, y;
+    double e = 0.0;
+    for (int k = 0; k <= 50; ++k) {
+      e = 0.3 * e + noise(rng);
+      t.push_back(0.5 + 0.01 * k);
+      y.push_back(1.0 + e + drift * (t.back() - 0.5) / 0.5);
+    }
+    return std::pair{t, y};
+  };
+  const auto [t, flat] = series(0.015, 0.0);
+  const eb::WindowStability s = eb::windowStability(t, flat, 0.05);
+  EXPECT_GT(s.scatter, 0.05); // a fixed spread bound of 0.05 would fail it
+  EXPECT_TRUE(s.noDrift);
+  EXPECT_TRUE(s.stable) << "drift bound " << s.driftBound;
+  EXPECT_NEAR(s.mean, 1.0, s.meanHalfWidth);
+  const eb::WindowStability d = eb::windowStability(t, series(0.015, 0.1).second, 0.05);
+  EXPECT_FALSE(d.noDrift); // a drift of twice the tolerance over the window is shown
+  EXPECT_FALSE(d.stable);
+  const eb::WindowStability noisy = eb::windowStability(t, series(0.04, 0.0).second, 0.05);
+  EXPECT_TRUE(noisy.noDrift); // no drift shown, but the interval does not bound it by 0.05: unresolved
+  EXPECT_GT(noisy.driftBound, 0.05);
+  EXPECT_FALSE(noisy.stable);
+  EXPECT_FALSE(eb::windowStability({0.5, 0.75, 1.0}, {1.0, 1.1, 0.95}, 0.05).stable);
+  EXPECT_THROW(eb::windowStability({0.5, 1.0}, {1.0, 1.0}, 0.05), std::invalid_argument);
 }
 
 TEST(ExpandedBed, FitAlphaBetaRecoversGeneratingValues) {
