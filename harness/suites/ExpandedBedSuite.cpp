@@ -12,7 +12,8 @@
 // ExpandedBedAnalysis.hpp.
 //
 // The paper's statements in words become pass/fail cases with the quantity that decides them; a
-// statement about a time beyond the run (quick mode) is reported as not evaluated (info). The data
+// statement about a time beyond the run (quick mode) is reported as not evaluated (info); "stabilises"
+// and "stationary" are trend tests against the run's own noise (ExpandedBedStability.cpp). The data
 // behind every figure is written as CSV under <out>/expanded-bed/ (series, pore pressures, paths,
 // contacts as segments with their force), for the ParaView views of issue 15 to read.
 #include "dem/Simulation.hpp"
