@@ -12,7 +12,10 @@
 // - the steps u_k = u_mf r^k, r = 1.1, k = 0 ... 29, each held for `hold` seconds; over the second
 //   half of each hold the bed porosity (ExpandedBedAnalysis) is sampled every 1 ms, and its standard
 //   deviation sigma_k is the bubbling indicator. The ramp stops at the first step above twice the
-//   threshold (the sensitivity's upper end) or when the bed leaves the box (dem::InstabilityError).
+//   threshold (the sensitivity's upper end), 3 steps (+33 %) after the first step above the threshold
+//   (the cost of the fluidised steps; the double-threshold onset is then "beyond the ramp"), or when
+//   the bed leaves the box (dem::InstabilityError) or its network cannot be built or solved (a bed
+//   dispersed up to the outlet: counted as a blow-out, the reason kept in `stoppedBy`).
 // Criterion (bubblingOnset): the onset lies between the last step at or below the threshold
 // kSigma = 0.004 and the first step above it (or the blown-out step); u_mb is interpolated there
 // linearly in (log u, log sigma) (the geometric midpoint of the bracket for a blow-out), so its
@@ -32,7 +35,9 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace harness::expanded_bed {
 
@@ -42,6 +47,7 @@ constexpr double kSigma = 0.004;
 constexpr double kProbeVelocity = 2e-3; // m/s
 constexpr double kGridRatio = 1.1;
 constexpr int kMaxSteps = 30;
+constexpr int kStepsAfterOnset = 3;
 
 std::string literal(double v) {
   std::ostringstream o;
@@ -121,6 +127,7 @@ UmbRamp simulateUmbRamp(const UmbCase& c, bool quick, int threads, unsigned seed
   out.umf = kProbeVelocity * (weight / (box.size().x * box.size().y)) / model->pressureDrop();
 
   const double hold = quick ? 0.03 : 0.08;
+  int firstAbove = -1;
   for (int k = 0; k < kMaxSteps && out.blownOut < 0; ++k) {
     if (interruptRequested()) {
       out.stoppedBy = "a signal";
@@ -137,6 +144,11 @@ UmbRamp simulateUmbRamp(const UmbCase& c, bool quick, int threads, unsigned seed
     } catch (const dem::InstabilityError&) {
       out.blownOut = k;
       out.stoppedBy = "the bed left the box";
+    } catch (const std::runtime_error& e) {
+      // The network of a bed dispersed up to the outlet cannot be built or solved (a ghost layer
+      // that does not close, a pore without a path to a fixed pressure): a blow-out as well.
+      out.blownOut = k;
+      out.stoppedBy = std::string("the pore network failed (") + e.what() + ")";
     }
     double mean = 0.0, var = 0.0;
     for (double e : eps)
@@ -151,6 +163,12 @@ UmbRamp simulateUmbRamp(const UmbCase& c, bool quick, int threads, unsigned seed
         out.stoppedBy = "sigma above twice the threshold";
       break;
     }
+    if (firstAbove < 0 && out.sigma.back() > kSigma)
+      firstAbove = k;
+    if (firstAbove >= 0 && k >= firstAbove + kStepsAfterOnset) {
+      out.stoppedBy = std::to_string(kStepsAfterOnset) + " steps after the onset";
+      break;
+    }
   }
   if (out.stoppedBy.empty())
     out.stoppedBy = "the end of the grid";
@@ -160,6 +178,11 @@ UmbRamp simulateUmbRamp(const UmbCase& c, bool quick, int threads, unsigned seed
   out.epsMb = out.onset.step > 0 ? out.meanPorosity[static_cast<std::size_t>(out.onset.step - 1)] : NAN;
   out.cpu_s = cpuSeconds() - cpuStart;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cerr << "u_mb ramp: Table " << c.table << " case " << c.caseNo << " seed " << seed << ": u_mf "
+            << 100 * out.umf << " cm/s, onset " << 100 * out.onset.umb << " cm/s in [" << 100 * out.onset.lo
+            << ", " << 100 * out.onset.hi << "], eps_mb " << out.epsMb << ", half / double threshold "
+            << 100 * out.onsetLow.umb << " / " << 100 * out.onsetHigh.umb << " cm/s, " << out.velocity.size()
+            << " steps, stopped by " << out.stoppedBy << ", " << out.cpu_s << " s CPU\n";
   return out;
 }
 
