@@ -14,8 +14,10 @@
 //   deviation sigma_k is the bubbling indicator. The ramp stops at the first step above twice the
 //   threshold (the sensitivity's upper end), 3 steps (+33 %) after the first step above the threshold
 //   (the cost of the fluidised steps; the double-threshold onset is then "beyond the ramp"), or when
-//   the bed leaves the box (dem::InstabilityError) or its network cannot be built or solved (a bed
-//   dispersed up to the outlet: counted as a blow-out, the reason kept in `stoppedBy`).
+//   the bed leaves the box (dem::InstabilityError), or when its network cannot be built or solved
+//   (the reason kept in `stoppedBy`; not counted as an onset: in the first run of this ramp it
+//   happened to calm beds of Table 3 case 5 below the threshold, so an onset not yet seen is then
+//   only bounded from below by the last step).
 // Criterion (bubblingOnset): the onset lies between the last step at or below the threshold
 // kSigma = 0.004 and the first step above it (or the blown-out step); u_mb is interpolated there
 // linearly in (log u, log sigma) (the geometric midpoint of the bracket for a blow-out), so its
@@ -145,10 +147,12 @@ UmbRamp simulateUmbRamp(const UmbCase& c, bool quick, int threads, unsigned seed
       out.blownOut = k;
       out.stoppedBy = "the bed left the box";
     } catch (const std::runtime_error& e) {
-      // The network of a bed dispersed up to the outlet cannot be built or solved (a ghost layer
-      // that does not close, a pore without a path to a fixed pressure): a blow-out as well.
-      out.blownOut = k;
-      out.stoppedBy = std::string("the pore network failed (") + e.what() + ")";
+      // The network of the state could not be built or solved (a ghost layer that does not close, a
+      // pore without a path to a fixed pressure). Not evidence of bubbling (it happened below the
+      // threshold too): the ramp ends, and an onset not yet seen is only bounded from below.
+      out.stoppedBy = std::string("the pore network failed at ") + std::to_string(100 * u) +
+                      " cm/s, so an onset not seen before lies above the previous step (" + e.what() + ")";
+      break;
     }
     double mean = 0.0, var = 0.0;
     for (double e : eps)
