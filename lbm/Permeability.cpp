@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -261,6 +262,10 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
   double lastChange = std::numeric_limits<double>::infinity(); // |dU_s| / |U_s| over the last interval
   bool converged = false;
   long long steps = 0;
+  if (options.progress)
+    *options.progress << "lbm drag progress: tau " << options.tau << ", U_target " << uTarget << " lu, "
+                      << cells[0] << "x" << cells[1] << "x" << cells[2] << " cells, up to "
+                      << options.maxSteps << " steps" << std::endl;
   while (steps < options.maxSteps) {
     for (int s = 0; s < options.checkInterval; ++s)
       solver->step();
@@ -283,6 +288,11 @@ dem::PermeabilityResult computePermeability(const dem::PermeabilityProblem& prob
         ++driveUpdates;
       }
     }
+    if (options.progress && (steps / options.checkInterval) % std::max(1, options.progressEvery) == 0)
+      *options.progress << "lbm drag progress: step " << steps << ", U_s / U_target "
+                        << (uTarget > 0.0 ? us / uTarget : 0.0) << ", last relative change " << lastChange
+                        << ", drive updates " << driveUpdates << ", body force " << solver->bodyForce()[axis]
+                        << " lu" << std::endl;
     uPrev = us;
   }
   if (!converged) {

@@ -11,6 +11,7 @@
 
 #include "dem/Packing.hpp"
 
+#include <iosfwd>
 #include <string>
 #include <string_view>
 
@@ -60,6 +61,12 @@ struct LbmOptions {
   // rank (equal to one rank's to 1e-12, test LbmMpi.*). nullptr or one rank: the whole lattice
   // here. Not with `fields`. Not a scene key.
   const Communicator* comm = nullptr;
+  // Progress trace (`DRAG_PROGRESS=<checks>` of the drag suite; not a scene key): if not null, one
+  // line every progressEvery check intervals: steps, U_s / U_target, the last relative change of
+  // U_s, the drive updates so far and the body force, so a long run that is stopped still tells
+  // how far it got and whether the flux controller had settled.
+  std::ostream* progress = nullptr;
+  int progressEvery = 10;
 };
 
 // Throws std::invalid_argument naming the option and the allowed range on bad input (including a

@@ -20,6 +20,7 @@
 // Sample runs:
 //   build/release/harness/porebench suite drag --quick --out out/drag-quick   (about a minute)
 //   build/release/harness/porebench suite drag --out out/drag   (hours on 2 cores; docs/suites.md)
+#include "dem/PackingGenerator.hpp"
 #include "dempnm/Permeability.hpp"
 #include "harness/Drag.hpp"
 #include "harness/Plot.hpp"
@@ -38,6 +39,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -50,10 +52,16 @@ struct DragPlan {
   int seeds = 1;
   int spheres = 10;
   bool pnm = true;
+  int progressEvery = 0;          // DRAG_PROGRESS: LBM progress line every k check intervals (0: none)
+  double regularisedAbove = 10.0; // DRAG_REGULARISED_ABOVE: the regularised operator above this Re
+  double latticeSpeed = 0.0;      // DRAG_SPEED: mean interstitial speed in lu (0: the model's 0.03 lu rule)
 };
 
 // Developer knobs (README, drag suite): DRAG_PHI, DRAG_RE, DRAG_N (LBM cells/d; 0 alone: no LBM),
-// DRAG_SEEDS, DRAG_SPHERES replace the plan's lists or counts, DRAG_PNM=0 leaves the PNM out; e.g.
+// DRAG_SEEDS, DRAG_SPHERES replace the plan's lists or counts, DRAG_PNM=0 leaves the PNM out,
+// DRAG_PROGRESS=<k> prints the LBM's progress every k check intervals to stderr,
+// DRAG_REGULARISED_ABOVE=<Re> moves the operator switch (10), DRAG_SPEED=<lu> sets the LBM's mean
+// interstitial lattice speed (tau = 1/2 + 3 speed eps N / Re; issue 12, Re 100); e.g.
 // DRAG_PHI=0.3 DRAG_RE=0.1 DRAG_N=8,12,16,24 porebench suite drag (one convergence series).
 DragPlan dragPlan(bool quick) {
   DragPlan p = quick ? DragPlan{{0.2, 0.4}, {0.1, 10.0}, {8.0}, 1, 10}
@@ -69,6 +77,9 @@ DragPlan dragPlan(bool quick) {
   p.seeds = static_cast<int>(envList("DRAG_SEEDS", {double(p.seeds)}).front());
   p.spheres = static_cast<int>(envList("DRAG_SPHERES", {double(p.spheres)}).front());
   p.pnm = envList("DRAG_PNM", {1.0}).front() != 0.0;
+  p.progressEvery = static_cast<int>(envList("DRAG_PROGRESS", {0.0}).front());
+  p.regularisedAbove = envList("DRAG_REGULARISED_ABOVE", {p.regularisedAbove}).front();
+  p.latticeSpeed = envList("DRAG_SPEED", {p.latticeSpeed}).front();
   return p;
 }
 
@@ -121,7 +132,7 @@ public:
         problem.density = kDensity;
         for (double re : plan.reynolds)
           for (const std::string& method : methods)
-            out.cases.push_back(runCase(problem, phi, seed, re, method, context.threads, points));
+            out.cases.push_back(runCase(problem, phi, seed, re, method, context.threads, plan, points));
       }
     plots(out, plan, points, context.outDir);
     out.markdown = fmt::format(
@@ -137,7 +148,8 @@ public:
 
 private:
   static CaseResult runCase(const dem::PermeabilityProblem& problem, double phiNominal, int seed, double re,
-                            const std::string& method, int threads, std::vector<Point>& points) {
+                            const std::string& method, int threads, const DragPlan& plan,
+                            std::vector<Point>& points) {
     CaseResult c;
     c.name = fmt::format("drag phi={:g} Re={:g} seed={} {}", phiNominal, re, seed, method);
     c.method = method.substr(0, 3);
@@ -155,8 +167,17 @@ private:
         auto& o = std::any_cast<lbm::LbmOptions&>(options);
         o.resolution = resolution;
         // Regularised above Re 10: TRT near tau = 1/2 diverges (issue 12, "What is known").
-        if (re > 10.0)
+        if (re > plan.regularisedAbove)
           o.collision = lbm::Collision::Regularised;
+        if (plan.latticeSpeed > 0.0) { // the model's rule (harness/models) at another speed
+          const double eps = dem::porosity(problem.packing);
+          o.tau = 0.5 + 3.0 * plan.latticeSpeed * eps * resolution / re;
+          keys.push_back("tau");
+        }
+        if (plan.progressEvery > 0) {
+          o.progress = &std::cerr;
+          o.progressEvery = plan.progressEvery;
+        }
       }
       const DragResult r = fixedBedDrag(row, problem, options, re, keys, threads);
       const double phi = 1.0 - r.porosity;
