@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -34,7 +35,9 @@ struct CellRun {
 CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double reynolds = 0.1,
                 bool suiteSettings = false) {
   const bool averageForce = protect;
-  const CellParameters cell;
+  CellParameters cell;
+  if (const char* gap = std::getenv("PC_GAP")) // the initial packing's minimum gap / R (cell.toml min_gap)
+    cell.minGapFraction = std::atof(gap);
   const FlowPoint flow = flowPointFor(cell, reynolds);
   const dem::Packing packing = cellPacking(cell);
   { // Near-contact pairs of the initial packing (issue 12: where the contact network comes from).
@@ -92,6 +95,10 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   // per particle over the buoyant weight W, the largest overlap; the fluid force z per particle
   // (mean and standard deviation over the particles, / W) and the particles' rms speed over the
   // nominal superficial slip U_s.
+  // Mobility: v' = v - <v> (over the particles) at each print; r1 = sum_i v'_i(k) . v'_i(k-1) /
+  // sqrt(sum |v'(k)|^2 sum |v'(k-1)|^2), the lag-1 autocorrelation between successive prints (near
+  // 1: the particles keep their deviations, frozen or slowly moving; near 0: they decorrelate).
+  std::vector<dem::Vec3> previous;
   const auto printState = [&](const char* when) {
     const std::size_t np = sim.velocities().size();
     const double w = cell.buoyantWeight(), nd = static_cast<double>(np);
@@ -100,17 +107,34 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
     const auto ext = sim.externalForce();
     const auto m = sim.masses();
     const auto v = sim.velocities();
+    dem::Vec3 vMean{};
     for (std::size_t i = 0; i < np; ++i) {
       share += std::fabs(total[i].z - m[i] * gravityZ - ext[i].z) / (nd * w);
       fMean += ext[i].z / (nd * w);
       fSq += ext[i].z * ext[i].z / (nd * w * w);
       vSq += dem::dot(v[i], v[i]) / nd;
+      vMean += v[i] / nd;
     }
+    std::vector<dem::Vec3> dev(np);
+    double r1 = 0.0, a2 = 0.0, b2 = 0.0, vz2 = 0.0;
+    for (std::size_t i = 0; i < np; ++i) {
+      dev[i] = v[i] - vMean;
+      vz2 += dev[i].z * dev[i].z / nd;
+      if (previous.size() == np) {
+        r1 += dem::dot(dev[i], previous[i]);
+        a2 += dem::dot(dev[i], dev[i]);
+        b2 += dem::dot(previous[i], previous[i]);
+      }
+    }
+    r1 = a2 > 0.0 && b2 > 0.0 ? r1 / std::sqrt(a2 * b2) : 0.0;
+    previous = dev;
     std::printf(
         "  %s: t %.4g s, Z %.3f, contact |F_z|/W %.3f, max overlap/R %.2e, fluid F_z/W mean %.3f std %.3f, "
-        "rms |v|/U_s %.3f\n",
+        "rms |v|/U_s %.3f, mean v_z/U_s %.3f, std v'_z/U_s %.3f, lag-1 r(v') %.3f\n",
         when, sim.time(), 2.0 * static_cast<double>(sim.contactCount()) / nd, share, sim.maxOverlapFraction(),
-        fMean, std::sqrt(std::max(0.0, fSq - fMean * fMean)), std::sqrt(vSq) / flow.superficialSlip);
+        fMean, std::sqrt(std::max(0.0, fSq - fMean * fMean)), std::sqrt(vSq) / flow.superficialSlip,
+        vMean.z / flow.superficialSlip, std::sqrt(vz2) / flow.superficialSlip, r1);
+    std::fflush(stdout);
   };
   printState("start");
   const char* chunks = std::getenv("PC_CHUNKS"); // print the state so many times over the run
@@ -168,7 +192,8 @@ TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndLubrication) {
 // budget, developed start) instead of this file's hardest ones; PC_STEPS: coupled LBM steps; PC_N:
 // cells per diameter (12); PC_COLLISION=trt|bgk|regularised: that operator at every Re; PC_DENSITY:
 // the density-variation budget of lbm::LbmSettings (sets the lattice slip and so tau); PC_CHUNKS: print
-// the coordination number, contact load share and largest overlap so many times over the run.
+// the coordination number, contact load share, largest overlap, the particle velocity deviations and
+// their lag-1 autocorrelation so many times over the run; PC_GAP: the initial packing's min_gap / R.
 //   PC_RE=1 build/release/tests/harness/harness_validation_tests --gtest_also_run_disabled_tests
 //     --gtest_filter='PeriodicCellLbm.DISABLED_At12*'
 TEST(PeriodicCellLbm, DISABLED_At12CellsPerDiameterWithoutDamping) {
