@@ -81,6 +81,10 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   lbm::LbmFluidConfig config = lbmConfig(cell, flow, settings);
   config.healthEvery = 10;
   config.lubrication = protect;
+  if (const char* floor = std::getenv("PC_LUB_MIN_GAP")) // the lubrication gap floor h_min / a*
+    config.lubricationMinGap = std::atof(floor);
+  if (const char* mu = std::getenv("PC_FRICTION")) // the sliding friction coefficient of the contacts
+    scene.materials.at(0).slidingFriction = std::atof(mu);
   auto model = std::make_unique<lbm::LbmFluidModel>(config, nullptr);
   const lbm::LbmFluidModel* raw = model.get();
   const double dt = model->fluidTimeStep();
@@ -98,7 +102,9 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
   // Mobility: v' = v - <v> (over the particles) at each print; r1 = sum_i v'_i(k) . v'_i(k-1) /
   // sqrt(sum |v'(k)|^2 sum |v'(k-1)|^2), the lag-1 autocorrelation between successive prints (near
   // 1: the particles keep their deviations, frozen or slowly moving; near 0: they decorrelate).
-  std::vector<dem::Vec3> previous;
+  // Displacement: the increments between prints (minimum image, each far below half the box) summed
+  // per particle, less the mean; its rms / d (a jammed packing stays far below 1, a mobile one grows).
+  std::vector<dem::Vec3> previous, lastPosition, travelled;
   const auto printState = [&](const char* when) {
     const std::size_t np = sim.velocities().size();
     const double w = cell.buoyantWeight(), nd = static_cast<double>(np);
@@ -128,12 +134,31 @@ CellRun runCell(bool protect, long lbmSteps, double resolution = 8.0, double rey
     }
     r1 = a2 > 0.0 && b2 > 0.0 ? r1 / std::sqrt(a2 * b2) : 0.0;
     previous = dev;
+    const auto x = sim.positions();
+    const dem::Vec3 side = packing.box.size();
+    if (lastPosition.size() != np) {
+      lastPosition.assign(x.begin(), x.end());
+      travelled.assign(np, dem::Vec3{});
+    }
+    dem::Vec3 meanTravel{};
+    for (std::size_t i = 0; i < np; ++i) {
+      dem::Vec3 step = x[i] - lastPosition[i];
+      for (int a = 0; a < 3; ++a)
+        step[a] -= side[a] * std::round(step[a] / side[a]);
+      travelled[i] += step;
+      meanTravel += travelled[i] / nd;
+    }
+    lastPosition.assign(x.begin(), x.end());
+    double msd = 0.0;
+    for (std::size_t i = 0; i < np; ++i)
+      msd += dem::norm2(travelled[i] - meanTravel) / nd;
     std::printf(
         "  %s: t %.4g s, Z %.3f, contact |F_z|/W %.3f, max overlap/R %.2e, fluid F_z/W mean %.3f std %.3f, "
-        "rms |v|/U_s %.3f, mean v_z/U_s %.3f, std v'_z/U_s %.3f, lag-1 r(v') %.3f\n",
+        "rms |v|/U_s %.3f, mean v_z/U_s %.3f, std v'_z/U_s %.3f, lag-1 r(v') %.3f, rms displacement/d %.4f\n",
         when, sim.time(), 2.0 * static_cast<double>(sim.contactCount()) / nd, share, sim.maxOverlapFraction(),
         fMean, std::sqrt(std::max(0.0, fSq - fMean * fMean)), std::sqrt(vSq) / flow.superficialSlip,
-        vMean.z / flow.superficialSlip, std::sqrt(vz2) / flow.superficialSlip, r1);
+        vMean.z / flow.superficialSlip, std::sqrt(vz2) / flow.superficialSlip, r1,
+        std::sqrt(msd) / cell.diameter);
     std::fflush(stdout);
   };
   printState("start");
@@ -193,7 +218,8 @@ TEST(PeriodicCellLbm, StaysBoundedAtRe01WithForceAveragingAndLubrication) {
 // cells per diameter (12); PC_COLLISION=trt|bgk|regularised: that operator at every Re; PC_DENSITY:
 // the density-variation budget of lbm::LbmSettings (sets the lattice slip and so tau); PC_CHUNKS: print
 // the coordination number, contact load share, largest overlap, the particle velocity deviations and
-// their lag-1 autocorrelation so many times over the run; PC_GAP: the initial packing's min_gap / R.
+// their lag-1 autocorrelation so many times over the run; PC_GAP: the initial packing's min_gap / R;
+// PC_LUB_MIN_GAP: the lubrication gap floor / a* (0.01); PC_FRICTION: the contacts' sliding friction.
 //   PC_RE=1 build/release/tests/harness/harness_validation_tests --gtest_also_run_disabled_tests
 //     --gtest_filter='PeriodicCellLbm.DISABLED_At12*'
 TEST(PeriodicCellLbm, DISABLED_At12CellsPerDiameterWithoutDamping) {
