@@ -3,6 +3,7 @@
 //                              geometry + conductances + analysis + factorisation + solve + forces
 //   BM_PnmRebuildUnmerged/<N>  the same with pore_merge = none (every cell a pore; the merge's cost)
 //   BM_PnmResolve/<N>          new pressures (triangular solves, fluxes) on the unchanged network
+//   BM_PnmResolveFloat(Periodic)/<N>: the re-solve with pressure_solve = float_refined
 //   BM_PnmRebuildPeriodic/<N>, BM_PnmResolvePeriodic/<N>: the same on a fully periodic cell
 //                              (pressure jump along z).
 // Packings: dem::randomPacking, porosity 0.40, radii +-20 %, generated once per N in a periodic
@@ -71,9 +72,11 @@ void rebuild(benchmark::State& state, bool periodic, const char* merge = "coinci
   state.counters["k_over_d2"] = k / (1e-3 * 1e-3);
 }
 
-void resolve(benchmark::State& state, bool periodic) {
+void resolve(benchmark::State& state, bool periodic, const char* pressureSolve = "double") {
   const auto& p = benchProblem(static_cast<int>(state.range(0)), periodic);
-  dempnm::FlowNetwork net(p, dempnm::PnmOptions{});
+  dempnm::PnmOptions options;
+  options.pressureSolve = pressureSolve;
+  dempnm::FlowNetwork net(p, options);
   double dp = 1.0, processCpu = 0.0;
   for (auto _ : state) {
     dp += 1.0;
@@ -84,6 +87,8 @@ void resolve(benchmark::State& state, bool periodic) {
   }
   reportNetwork(state, net);
   state.counters["process_cpu_s"] = processCpu / static_cast<double>(state.iterations());
+  state.counters["k_over_d2"] = net.permeability() / (1e-3 * 1e-3);
+  state.counters["solve_residual"] = net.solveResidual();
 }
 
 void BM_PnmRebuild(benchmark::State& state) {
@@ -96,6 +101,14 @@ void BM_PnmRebuildUnmerged(benchmark::State& state) {
 void BM_PnmResolve(benchmark::State& state) {
   resolve(state, false);
 }
+// The same re-solve with a float copy of the factor and one refinement step (pressure_solve =
+// float_refined, dempnm/FloatFactor.hpp), for the ratio against BM_PnmResolve in one run.
+void BM_PnmResolveFloat(benchmark::State& state) {
+  resolve(state, false, "float_refined");
+}
+void BM_PnmResolveFloatPeriodic(benchmark::State& state) {
+  resolve(state, true, "float_refined");
+}
 void BM_PnmRebuildPeriodic(benchmark::State& state) {
   rebuild(state, true);
 }
@@ -106,6 +119,8 @@ void BM_PnmResolvePeriodic(benchmark::State& state) {
 BENCHMARK(BM_PnmRebuild)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmRebuildUnmerged)->Arg(1000)->Arg(8000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmResolve)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PnmResolveFloat)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PnmResolveFloatPeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmRebuildPeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmResolvePeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 

@@ -61,15 +61,22 @@ double constriction(const ThroatGeometry& w, const ThroatLaw&, double voidA, dou
 
 const std::vector<ConductanceLaw>& conductanceLaws() {
   static const std::vector<ConductanceLaw> laws{
-      {"thompson_fogler", &thompsonFogler, false, false,
+      // calibratedShapeFactor: the fit on the calibration rows of reference/lbm_shape_factor
+      // (geometric mean of k_pnm(C_s = 1) / k_LBM; tools/calibrate-shape-factor.sh; the test
+      // PnmValidation.ShapeFactorFittedOnTheLbmCalibrationSet keeps it equal to the stored fit).
+      {"thompson_fogler", &thompsonFogler, false, false, 0.7007,
        "paper Eq. 5; Thompson & Fogler 1997, AIChE J. 43:1377 (D* area-equivalent, shape factor C_s)"},
-      {"thompson_fogler_series", &thompsonFoglerSeries, false, false,
+      {"thompson_fogler_series", &thompsonFoglerSeries, false, false, 1.1769,
        "Thompson & Fogler 1997 Poiseuille form integrated along the throat's two halves in series "
        "(lubrication; Valvatne & Blunt 2004, Water Resour. Res. 40:W07406, pore-throat-pore in series)"},
-      {"chareyre_hydraulic_radius", &chareyreHydraulicRadius, true, true,
+      {"chareyre_hydraulic_radius", &chareyreHydraulicRadius, true, true, 1.0,
        "Chareyre, Cortis, Catalano, Barthelemy 2012, Transp. Porous Media 94:595"},
   };
   return laws;
+}
+
+double shapeFactorOf(const ConductanceLaw& law, const std::optional<double>& set) {
+  return set ? *set : law.calibratedShapeFactor;
 }
 
 const ConductanceLaw& conductanceLaw(const std::string& name) {

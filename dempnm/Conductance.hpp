@@ -11,11 +11,14 @@
 // - "thompson_fogler": the paper's Eq. 5 (Thompson & Fogler 1997 as used by the paper) with
 //   D* = sqrt(4 A_f / pi), the area-equivalent diameter, and L the distance between the pore
 //   centres: g = A_f D*^2 / (32 C_s mu L). C_s is the throat shape factor (PnmOptions::
-//   shapeFactor): the paper says D* carries one and does not give it; C_s = 1 (the default) is the
-//   paper as printed (Hagen-Poiseuille in a circular tube of the window's area over the whole
-//   centre-to-centre length). Why this D*: it reproduces the paper's own throat correlation (Eq. 12,
-//   D_throat = (1.07 eps^1.86 + 0.192) d) for its regular-tetrahedron pore unit within 1-3 % over
-//   eps = 0.33-0.77 (docs/pnm.md, 'Throat laws'), and L = 2 x inradius its Eq. 13 within 1-2 %.
+//   shapeFactor): the paper says D* carries one and does not give it; C_s = 1 is the paper as
+//   printed (Hagen-Poiseuille in a circular tube of the window's area over the whole
+//   centre-to-centre length). The default is the C_s fitted against the converged lattice Boltzmann
+//   permeability of random periodic packings (issue 11; reference/lbm_shape_factor, fitted by
+//   tools/calibrate-shape-factor.sh): 0.7007 (ConductanceLaw::calibratedShapeFactor). Why this D*: it
+//   reproduces the paper's own throat correlation (Eq. 12, D_throat = (1.07 eps^1.86 + 0.192) d) for its
+//   regular-tetrahedron pore unit within 1-3 % over eps = 0.33-0.77 (docs/pnm.md, 'Throat laws'), and L = 2 x
+//   inradius its Eq. 13 within 1-2 %.
 // - "thompson_fogler_series" (issue 11; a model choice of this project): the same Hagen-Poiseuille
 //   form per slice (g per unit length = A D*^2 / (32 C_s mu) = A^2 / (8 pi C_s mu)), integrated
 //   along the centre-to-centre segment instead of applying the window's area over all of it: the
@@ -29,6 +32,7 @@
 //   It tends to thompson_fogler when the spheres do not widen the section (S_theta -> 0). It
 //   ignores the fourth sphere of each cell (which narrows the pore body) and the shape of the
 //   section (only its area counts), so it is an upper bound of the conductance of the slices.
+//   Its default C_s, fitted in the same way: 1.1769.
 // - "chareyre_hydraulic_radius": Chareyre et al. 2012 (Transp. Porous Media 94:595; YADE
 //   FlowBoundingSphere.ipp), g = alpha A_f R_h^2 / (mu L) with alpha = 1/2, R_h = V/S of the throat
 //   region; D* = 4 R_h. As in YADE, the conductances are then clamped to [1e-4, 1e2] x a global
@@ -50,6 +54,7 @@
 
 #include "dempnm/PoreGeometry.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,8 +77,14 @@ struct ConductanceLaw {
   ConductanceFunction function;
   bool clampToMedian;       // the YADE safeguard (chareyre_hydraulic_radius only)
   bool usesHydraulicRadius; // reads ThroatGeometry::hydraulicRadius (computed only then)
+  // C_s used when PnmOptions::shapeFactor is absent: the law's fit against the converged LBM
+  // (reference/lbm_shape_factor/SOURCE.md, tools/calibrate-shape-factor.sh); 1 for a law without C_s.
+  double calibratedShapeFactor;
   const char* citation;
 };
+
+// The C_s a run uses: the one set, else the law's calibrated one.
+double shapeFactorOf(const ConductanceLaw& law, const std::optional<double>& set);
 
 // The registered laws; throws std::invalid_argument listing the known names for an unknown one.
 const ConductanceLaw& conductanceLaw(const std::string& name);

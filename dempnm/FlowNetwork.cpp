@@ -31,6 +31,10 @@ inline double throatTangent(double dp, double invG, double b) {
   return 1.0 / std::sqrt(invG * invG + 4.0 * b * std::abs(dp));
 }
 
+// float_refined: above this relative residual the double factor solves again (PressureSolver::
+// solveMixed). The double solve reaches about 1e-15 (docs/pnm.md, 'Fourth session').
+constexpr double kFloatSolveTolerance = 1e-10;
+
 PoreMergeOptions mergeOptions(const PnmOptions& o) {
   return {.mode = o.poreMerge, .tolerance = o.mergeTolerance, .overlap = o.mergeOverlap};
 }
@@ -52,8 +56,12 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   inertialLaw_ = &inertialLaw(options.inertialLaw);
   if (options.walls != "slip" && options.walls != "no-slip")
     throw std::invalid_argument("pnm: walls must be \"slip\" or \"no-slip\", got \"" + options.walls + "\"");
-  if (!(options.shapeFactor > 0.0))
+  if (options.shapeFactor && !(*options.shapeFactor > 0.0))
     throw std::invalid_argument("pnm: the throat shape factor must be > 0");
+  if (options.pressureSolve != "double" && options.pressureSolve != "float_refined")
+    throw std::invalid_argument("pnm: pressure_solve must be \"double\" or \"float_refined\", got \"" +
+                                options.pressureSolve + "\"");
+  floatSolve_ = options.pressureSolve == "float_refined";
   if (!(options.inertialFactor >= 0.0))
     throw std::invalid_argument("pnm: the inertial factor must be >= 0");
 
@@ -101,7 +109,8 @@ void FlowNetwork::addSeconds(const std::string& name, const dem::Stopwatch& stop
 }
 
 void FlowNetwork::refreshLaws() {
-  laws_ = throatLaws(merged_.windowGeometry, *law_, {problem_.viscosity, options_.shapeFactor});
+  laws_ = throatLaws(merged_.windowGeometry, *law_,
+                     {problem_.viscosity, shapeFactorOf(*law_, options_.shapeFactor)});
   // The facet and window areas that share a window's flux among its facets, laid out per facet
   // so that expandToCells streams them (re-solve cost; same operands, so the same bits).
   invConductance_.resize(laws_.size());
@@ -329,7 +338,10 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
   }
   if (!viscousFactorized_)
     factorizeViscous();
-  solver_.solve(rhs, x);
+  if (floatSolve_)
+    solveResidual_ = solver_.solveMixed(rhs, x, kFloatSolveTolerance);
+  else
+    solver_.solve(rhs, x);
   for (std::size_t u = 0; u < nu; ++u)
     poreP_[freeIndex_[u]] = x[u];
 

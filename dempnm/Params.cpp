@@ -60,8 +60,17 @@ const dem::ParamTable<PnmOptions>& networkParams() {
        .field = field<&PnmOptions::shapeFactor>(),
        .range = ParamRange::positive(),
        .unit = "-",
-       .doc = "thompson_fogler shape factor C_s: g = A_f D*^2 / (32 C_s mu L); 1 = the paper as printed",
-       .citation = "paper Eq. 5 (D* 'carries a shape factor', value not given)"},
+       .doc = "shape factor C_s of thompson_fogler(_series): g = A_f D*^2 / (32 C_s mu L); 1 = the paper "
+              "as printed; absent: the law's fit against the converged LBM (thompson_fogler 0.7007, "
+              "thompson_fogler_series 1.1769; chareyre_hydraulic_radius has none)",
+       .citation = "paper Eq. 5 (D* 'carries a shape factor', value not given); fit: "
+                   "reference/lbm_shape_factor, tools/calibrate-shape-factor.sh"},
+      {.key = "pressure_solve",
+       .field = field<&PnmOptions::pressureSolve>(),
+       .choices = {"double", "float_refined"},
+       .doc = "pressure solve: double (CHOLMOD) or float_refined (float copy of the factor, one step of "
+              "iterative refinement in double, double again if the residual is above 1e-10)",
+       .citation = "Moler 1967, J. ACM 14:316 (iterative refinement); dempnm/FloatFactor.hpp"},
       {.key = "nonlinear_tolerance",
        .field = field<&PnmOptions::nonlinearTolerance>(),
        .range = ParamRange::positive(),

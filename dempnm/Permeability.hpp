@@ -15,6 +15,7 @@
 
 #include "dem/Packing.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,10 @@ struct PnmOptions {
   // (the wall face is solid surface) or "slip" (as YADE FlowEngine's default slipBoundary: not
   // solid surface, plus YADE's symmetry factor; PoreGeometry.hpp). Only R_h (the Chareyre law) uses it.
   std::string walls = "no-slip";
-  // Shape factor C_s of thompson_fogler: g = A_f D*^2 / (32 C_s mu L); 1 = the paper as printed.
-  double shapeFactor = 1.0;
+  // Shape factor C_s of thompson_fogler(_series): g = A_f D*^2 / (32 C_s mu L); 1 = the paper as
+  // printed. Absent: the law's calibrated C_s (ConductanceLaw::calibratedShapeFactor, fitted against
+  // the converged LBM, reference/lbm_shape_factor).
+  std::optional<double> shapeFactor;
   // Inertial throat term (needs PermeabilityProblem::density), and its law by registered name:
   // "paper_eq5" (rho L U^2 / (2 D*) at every window, the paper as printed) or "constriction"
   // (contraction + expansion loss only at windows narrower than their pores). Conductance.hpp.
@@ -51,6 +54,10 @@ struct PnmOptions {
   // Newton iteration of the inertial law: stop when max_i |sum_j q_ij| <= tol * |Q| (Q the total flow).
   double nonlinearTolerance = 1e-10;
   int maxNonlinearIterations = 50;
+  // Pressure solve: "double" (CHOLMOD's triangular solves on the double factor) or "float_refined"
+  // (a float copy of the factor and one step of iterative refinement in double; falls back to the
+  // double factor when the relative residual is above 1e-10; dempnm/FloatFactor.hpp).
+  std::string pressureSolve = "double";
   // Throat length floor, as a fraction of the mean radius (Chareyre's minPermLength = 0.01).
   double minThroatLengthFactor = 0.01;
   // Radius of the wall spheres as a multiple of the box diagonal (Chareyre 2012 "infinite" spheres).

@@ -1,6 +1,7 @@
 // PressureSolver.cpp: CHOLMOD (SuiteSparse 5) behind the PressureSolver interface.
 #include "dempnm/PressureSolver.hpp"
 
+#include "dempnm/FloatFactor.hpp"
 #include "dempnm/NestedDissection.hpp"
 
 #include <cholmod.h>
@@ -110,6 +111,9 @@ struct PressureSolver::Impl {
   std::vector<long> diagPos; // value index of A(i, i)
   std::vector<long> pairPos; // value index of A(max, min) for each pair
   std::vector<std::pair<int, int>> pairs;
+  FloatFactor single; // float copy of l for solveMixed, made on demand
+  bool singleCurrent = false;
+  std::vector<double> residual, correction;
 
   Impl() {
     cholmod_start(&common);
@@ -222,6 +226,7 @@ void PressureSolver::factorize(const std::vector<double>& pairWeight,
     const SerialWhenOneThread serial;
     cholmod_factorize(m.a, m.l, &m.common);
   }
+  m.singleCurrent = false;
   if (m.common.status == CHOLMOD_NOT_POSDEF || m.common.status < CHOLMOD_OK) {
     const auto* perm = static_cast<const int*>(m.l->Perm);
     const long minor = static_cast<long>(m.l->minor);
@@ -241,6 +246,69 @@ void PressureSolver::solve(const std::vector<double>& rhs, std::vector<double>& 
     throw std::runtime_error("pnm pressure solver: cholmod_solve2 failed");
   const auto* xs = static_cast<const double*>(m.x->x);
   x.assign(xs, xs + n_);
+}
+
+namespace {
+
+// r = b - A x with A symmetric, its lower triangle in compressed columns (diagonal first).
+void residualOf(const cholmod_sparse& a, const double* b, const double* x, double* r, int n) {
+  const auto* p = static_cast<const int*>(a.p);
+  const auto* ri = static_cast<const int*>(a.i);
+  const auto* v = static_cast<const double*>(a.x);
+  std::copy(b, b + n, r);
+  for (int j = 0; j < n; ++j) {
+    const double xj = x[j];
+    double sum = v[p[j]] * xj;
+    for (int q = p[j] + 1; q < p[j + 1]; ++q) {
+      const int i = ri[q];
+      sum += v[q] * x[i];
+      r[i] -= v[q] * xj;
+    }
+    r[j] -= sum;
+  }
+}
+
+double maxAbs(const double* v, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; ++i)
+    m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
+} // namespace
+
+double PressureSolver::solveMixed(const std::vector<double>& rhs, std::vector<double>& x, double tolerance) {
+  Impl& m = *impl_;
+  if (!m.l->is_super) {
+    solve(rhs, x);
+    return relativeResidual(rhs, x);
+  }
+  if (!m.singleCurrent) {
+    m.single.assign(*m.l);
+    m.singleCurrent = true;
+    m.residual.resize(n_);
+    m.correction.resize(n_);
+  }
+  x.resize(n_);
+  m.single.solve(rhs.data(), x.data());
+  residualOf(*m.a, rhs.data(), x.data(), m.residual.data(), n_);
+  m.single.solve(m.residual.data(), m.correction.data());
+  for (int i = 0; i < n_; ++i)
+    x[i] += m.correction[i];
+  residualOf(*m.a, rhs.data(), x.data(), m.residual.data(), n_);
+  const double b = maxAbs(rhs.data(), n_);
+  const double rel = maxAbs(m.residual.data(), n_) / (b > 0.0 ? b : 1.0);
+  if (!(rel <= tolerance))
+    solve(rhs, x);
+  return rel;
+}
+
+double PressureSolver::relativeResidual(const std::vector<double>& rhs, const std::vector<double>& x) const {
+  const Impl& m = *impl_;
+  std::vector<double> r(static_cast<std::size_t>(n_));
+  residualOf(*m.a, rhs.data(), x.data(), r.data(), n_);
+  const double b = maxAbs(rhs.data(), n_);
+  return b > 0.0 ? maxAbs(r.data(), n_) / b : maxAbs(r.data(), n_);
 }
 
 long PressureSolver::factorNonzeros() const {

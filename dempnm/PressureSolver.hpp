@@ -30,6 +30,14 @@ public:
   // Throws std::runtime_error if A is not positive definite.
   void factorize(const std::vector<double>& pairWeight, const std::vector<double>& extraDiagonal);
   void solve(const std::vector<double>& rhs, std::vector<double>& x);
+  // Solves with a float copy of the factor and one step of iterative refinement in double
+  // (FloatFactor.hpp): x0 = L_f \ b, x = x0 + L_f \ (b - A x0). If the refined residual
+  // ||b - A x||_inf exceeds `tolerance` x ||b||_inf, solves again with the double factor. The copy
+  // is made on the first call after each factorize(). Returns the relative residual of the refined x
+  // (before any fallback).
+  double solveMixed(const std::vector<double>& rhs, std::vector<double>& x, double tolerance);
+  // ||b - A x||_inf / ||b||_inf of the factorised matrix.
+  double relativeResidual(const std::vector<double>& rhs, const std::vector<double>& x) const;
 
   int size() const { return n_; }
   long factorNonzeros() const;

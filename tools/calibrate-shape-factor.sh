@@ -9,7 +9,8 @@
 # every porosity in both sets; the fit uses the packings whose four results are all there.
 # LBM: `porebench permeability --fluid lbm` (TRT, Bouzidi) at 16 and 24 cells/d, one thread,
 # Richardson-extrapolated with order 2: k_inf = k24 + (k24 - k16) / ((24/16)^2 - 1); the
-# convergence error stated is |k_inf - k24| / k_inf. PNM: default options, C_s = 1.
+# convergence error stated is |k_inf - k24| / k_inf. PNM: default options but C_s = 1 (set: the
+# default is the fit, dempnm/Conductance.cpp calibratedShapeFactor).
 # Since k_pnm ~ 1 / C_s exactly (test PnmLaws.ShapeFactorDividesTheThompsonFoglerConductanceOnly),
 # C_s = geometric mean over the calibration set of k_pnm(C_s = 1) / k_inf (the least-squares fit of
 # log k). Writes OUT/rows.csv (one row per packing) and prints the fit and the held-out errors.
@@ -39,7 +40,7 @@ for seed in 1 3 2 4; do
         echo "$name: LBM at $res cells/d failed" >&2
     done
     for law in thompson_fogler thompson_fogler_series; do
-      [ -f "$out/${name}_$law.json" ] || run --fluid pnm --conductance "$law" --json "$out/${name}_$law.json" ||
+      [ -f "$out/${name}_$law.json" ] || run --fluid pnm --conductance "$law" --set shape_factor=1 --json "$out/${name}_$law.json" ||
         echo "$name: PNM $law failed" >&2
     done
     names="$names $name:$eps:$seed"

@@ -57,7 +57,11 @@ void describe(std::ostringstream& md, const Plan& plan, bool quick) {
      << ". Reference: Zick & Homsy 1982 Table 2 (exact Stokes solution), k/d^2 = 1/(18 phi K). "
      << fmt::format("Pass: LBM (Bouzidi) at >= {:g} cells/d within {:g} % of Z&H. ", kPassResolution,
                     100 * kLbmTolerance)
-     << "Coarser LBM, Ladd bounce-back and PNM are informational.\n"
+     << fmt::format("Pass: PNM `thompson_fogler` (merged pores, its default C_s fitted against the LBM on "
+                    "random packings, no SC array in the fit) within {:g} % of Z&H at phi {:g}-{:g} (issue "
+                    "11's target). ",
+                    100 * kPnmScTolerance, kPnmScPhiMin, kPnmScPhiMax)
+     << "Coarser LBM, Ladd bounce-back and the other PNM laws are informational.\n"
      << "- **FCC** unit cells (four spheres) at phi = " << fmt::format("{}", fmt::join(plan.fccPhi, ", "))
      << ". The Z&H FCC column is not available (physics.md 3.2): the reference is the finest LBM of the "
         "same cell; "
@@ -89,8 +93,8 @@ void describe(std::ostringstream& md, const Plan& plan, bool quick) {
         "pores "
         "(`pore_merge = coincident`: cells with one power centre are one pore, their shared facets one "
         "window, dempnm/PoreMerge.hpp); `thompson_fogler unmerged` is the network before issue 11 (every "
-        "cell a pore). PNM is not exact: its deviation is reported against porosity and never passes or "
-        "fails.\n\n";
+        "cell a pore). PNM is not exact: its deviation is reported against porosity; only the SC target "
+        "above passes or fails.\n\n";
   if (quick)
     md << "Quick mode: few packings, coarse lattices, small random boxes; the full mode runs the whole "
           "sweep.\n\n";
@@ -118,6 +122,12 @@ void addCases(const PackingResult& pr, SuiteResult& out) {
       if (passCase) {
         c.tolerance = kLbmTolerance;
         c.pass = std::abs(c.metrics["rel_error"]) <= kLbmTolerance;
+      }
+      const double phi = pr.packing.solidFraction;
+      if (e.method.fluid == "pnm" && e.method.conductance == "thompson_fogler" &&
+          e.method.poreMerge == "coincident" && phi >= kPnmScPhiMin - 1e-9 && phi <= kPnmScPhiMax + 1e-9) {
+        c.tolerance = kPnmScTolerance;
+        c.pass = std::abs(c.metrics["rel_error"]) <= kPnmScTolerance;
       }
     } else if (finest && &e == finest) {
       c.reference = ReferenceValue{kc, kozenyCarmanSource()};

@@ -6,7 +6,9 @@
 // - SC unit cells at Z&H Table 2 solid fractions. Reference: Z&H (exact Stokes solution, their
 //   table to 3-4 digits). LBM (TRT, Bouzidi) at >= 24 cells/d: tolerance 3 % (the issue's target;
 //   physics.md 5.6 quotes 0.5-2 % for interpolated bounce-back + TRT at 10-40 lu, the largest
-//   errors at high phi). Coarser LBM, Ladd LBM and PNM are informational (error reported).
+//   errors at high phi). PNM thompson_fogler (merged pores, default C_s) at phi 0.216-0.45:
+//   tolerance 20 % (issue 11's target; its C_s was fitted on random packings, so SC is held out).
+//   Coarser LBM, Ladd LBM and the other PNM laws are informational (error reported).
 // - FCC unit cells. No exact reference is available (Z&H's FCC column is [NOT FOUND],
 //   physics.md 3.2): the reference is the finest LBM of the same cell, whose self-convergence
 //   (change from the second-finest resolution) is a pass/fail case with tolerance 5 % (enough to
@@ -18,7 +20,7 @@
 //   and a periodic box of a few dozen spheres adds seed scatter (reported). Self-convergence as
 //   for FCC. PNM against the finest LBM, informational.
 // PNM is not exact (a Delaunay network with a throat law): its deviation is reported as a
-// function of porosity, table and plot, and never passes or fails.
+// function of porosity, table and plot; only the SC target above passes or fails.
 //
 // Every (packing, method) runs in its own child process (runIsolated), so wall time, CPU time and
 // peak memory are per case.

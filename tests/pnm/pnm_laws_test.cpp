@@ -22,6 +22,7 @@ using dempnm::PnmOptions;
 TEST(PnmLaws, ShapeFactorDividesTheThompsonFoglerConductanceOnly) {
   const auto p = pnmtest::randomBed(0.42, 250, {true, true, true}, 21);
   PnmOptions o;
+  o.shapeFactor = 1.0;
   const double k1 = dempnm::computePermeability(p, o).permeability_m2;
   o.shapeFactor = 2.0;
   EXPECT_NEAR(dempnm::computePermeability(p, o).permeability_m2 / k1, 0.5, 1e-10);
@@ -29,6 +30,26 @@ TEST(PnmLaws, ShapeFactorDividesTheThompsonFoglerConductanceOnly) {
   const double c2 = dempnm::computePermeability(p, o).permeability_m2;
   o.shapeFactor = 1.0;
   EXPECT_EQ(dempnm::computePermeability(p, o).permeability_m2, c2);
+  o.shapeFactor.reset();
+  EXPECT_EQ(dempnm::computePermeability(p, o).permeability_m2, c2);
+}
+
+// With no shape_factor set, each law takes its C_s fitted against the converged LBM
+// (reference/lbm_shape_factor): k is then k(C_s = 1) / C_s, and setting C_s still overrides it.
+TEST(PnmLaws, UnsetShapeFactorIsTheLawsCalibratedOne) {
+  const auto p = pnmtest::randomBed(0.42, 250, {true, true, true}, 21);
+  EXPECT_EQ(dempnm::conductanceLaw("thompson_fogler").calibratedShapeFactor, 0.7007);
+  EXPECT_EQ(dempnm::conductanceLaw("thompson_fogler_series").calibratedShapeFactor, 1.1769);
+  for (const char* law : {"thompson_fogler", "thompson_fogler_series"}) {
+    PnmOptions o;
+    o.conductance = law;
+    EXPECT_FALSE(o.shapeFactor.has_value());
+    const double kDefault = dempnm::computePermeability(p, o).permeability_m2;
+    o.shapeFactor = 1.0;
+    const double k1 = dempnm::computePermeability(p, o).permeability_m2;
+    EXPECT_NEAR(kDefault / k1, 1.0 / dempnm::conductanceLaw(law).calibratedShapeFactor, 1e-10) << law;
+    EXPECT_NE(kDefault, k1) << law;
+  }
 }
 
 TEST(PnmLaws, InertialLawsMatchTheirFormulas) {

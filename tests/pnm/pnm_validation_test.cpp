@@ -17,6 +17,7 @@
 //    measured bias (k/k_KC rising with eps, within a factor 2), which is what the comparison of the
 //    two laws relies on.
 #include "dem/PackingIo.hpp"
+#include "dempnm/Conductance.hpp"
 #include "dempnm/Permeability.hpp"
 #include "reference/beetstra/beetstra.hpp"
 #include "reference/kozeny_carman/kozeny_carman.hpp"
@@ -30,6 +31,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace {
@@ -41,11 +43,14 @@ struct ScCase {
   double ratioChareyre;
 };
 
-double scRatio(double phi, double kZh, const char* law, const char* merge = "none") {
+// K_PNM / K_ZH; shapeFactor absent: the law's default (calibrated) C_s.
+double scRatio(double phi, double kZh, const char* law, const char* merge = "none",
+               std::optional<double> shapeFactor = {}) {
   const auto p = pnmtest::simpleCubic(std::min(phi, dem::maxSolidFraction(dem::Lattice::SimpleCubic)), 2);
   dempnm::PnmOptions o;
   o.conductance = law;
   o.poreMerge = merge;
+  o.shapeFactor = shapeFactor;
   const auto r = dempnm::computePermeability(p, o);
   const double s = p.packing.box.size().x / 2.0;
   const double a = p.packing.radius[0];
@@ -56,20 +61,23 @@ double scRatio(double phi, double kZh, const char* law, const char* merge = "non
 
 TEST(PnmValidation, SimpleCubicVsZickHomsy) {
   const auto& t = reference::zick_homsy::kSimpleCubic;
-  const ScCase cases[] = {{t[2].phi, t[2].k, 4.122, 0.2183},
-                          {t[3].phi, t[3].k, 3.024, 0.3349},
-                          {t[4].phi, t[4].k, 2.404, 0.5067},
-                          {t[5].phi, t[5].k, 2.376, 0.7443},
-                          {t[6].phi, t[6].k, 2.753, 1.0314}};
+  // TF pins at the default C_s = 0.7007 (K ~ C_s: 0.7007 x the 4.122 / 3.024 / 2.404 / 2.376 / 2.753
+  // measured at C_s = 1 before issue 11's fourth session).
+  const ScCase cases[] = {{t[2].phi, t[2].k, 2.889, 0.2183},
+                          {t[3].phi, t[3].k, 2.119, 0.3349},
+                          {t[4].phi, t[4].k, 1.685, 0.5067},
+                          {t[5].phi, t[5].k, 1.665, 0.7443},
+                          {t[6].phi, t[6].k, 1.929, 1.0314}};
   for (const ScCase& c : cases) {
     const double tf = scRatio(c.phi, c.kZickHomsy, "thompson_fogler");
     const double ch = scRatio(c.phi, c.kZickHomsy, "chareyre_hydraulic_radius");
     std::printf("SC phi=%.4f  K_ZH=%.3f  TF K/K_ZH=%.4f  Chareyre K/K_ZH=%.4f\n", c.phi, c.kZickHomsy, tf,
                 ch);
-    // Physics bands: TF over-predicts the drag (split face throats, see header) by 1.5x-5x;
-    // Chareyre's hydraulic radius under-predicts it at low phi, where the cubic pore is large.
+    // Physics bands: unmerged, TF over-predicts the drag (split face throats, see header) by
+    // 1.5x-3.5x at its calibrated C_s; Chareyre's hydraulic radius under-predicts it at low phi,
+    // where the cubic pore is large.
     EXPECT_GT(tf, 1.5) << c.phi;
-    EXPECT_LT(tf, 5.0) << c.phi;
+    EXPECT_LT(tf, 3.5) << c.phi;
     EXPECT_GT(ch, 0.15) << c.phi;
     EXPECT_LT(ch, 1.3) << c.phi;
     if (c.phi > 0.44) {
@@ -85,13 +93,13 @@ TEST(PnmValidation, SimpleCubicVsZickHomsy) {
 // pore and each square face one window. In SC that changes exactly one thing, the window of two
 // triangles (area a each, g ~ 2 a^2) becomes one of area 2a (g ~ 4 a^2), so K_PNM must halve: checked
 // to 1 % (the pore volumes do not enter a steady permeability). Against Zick & Homsy the issue's
-// target is 20 % for phi 0.216-0.45; measured when written (Release, 2x2x2): K/K_ZH = 1.509 (phi
-// 0.216), 1.200 (0.343), 1.187 (0.45), so the target is MISSED at 0.216 and just missed at 0.343
-// (docs/pnm.md, 'Merged pores'): what is left is Thompson-Fogler's own bias (the window's area over
-// the whole centre-to-centre length), not the split. Pinned (+-3 %) to catch change, not error.
+// target is 20 % for phi 0.216-0.45; at C_s = 1 it was K/K_ZH = 1.509 / 1.200 / 1.187 (missed); with
+// the default C_s = 0.7007 fitted on random packings against the LBM (no SC array in the fit) it is
+// 1.0575 / 0.8409 / 0.8314 (phi 0.216 / 0.343 / 0.45), within the target (asserted in
+// ShapeFactorFittedOnTheLbmCalibrationSet). Pinned (+-3 %) to catch change, not error.
 TEST(PnmValidation, SimpleCubicMergedHalvesTheDragAndIsPinned) {
   const auto& t = reference::zick_homsy::kSimpleCubic;
-  const double pins[] = {1.509, 1.200, 1.187};
+  const double pins[] = {1.0575, 0.8409, 0.8314};
   for (int i : {3, 4, 5}) {
     const double tf = scRatio(t[i].phi, t[i].k, "thompson_fogler", "coincident");
     const double unmerged = scRatio(t[i].phi, t[i].k, "thompson_fogler", "none");
@@ -141,13 +149,14 @@ TEST(PnmValidation, RandomPackingsVsKozenyCarman) {
 // section is known exactly (the cube's square a^2 less the slices of the four spheres at the
 // window's corners, pi (R^2 - x^2), the other four not reaching the mid-plane for R < a/2), the
 // ratio series / thompson_fogler equals (2/a) int_0^{a/2} A_f^2 / A(x)^2 dx by quadrature to 0.1 %;
-// and SC is pinned (+-3 %) to the values measured when written (docs/pnm.md, 'Series law').
+// and SC is pinned (+-3 %) to the values measured when written (docs/pnm.md, 'Series law'). Both
+// laws at C_s = 1 (set), so the comparison is of the laws' geometry, not of their fitted C_s.
 TEST(PnmValidation, SeriesLawAgainstZickHomsyAndKozenyCarman) {
   const auto& t = reference::zick_homsy::kSimpleCubic;
   const double pins[] = {0.9013, 0.6183, 0.5298};
   for (int i : {3, 4, 5}) {
-    const double tf = scRatio(t[i].phi, t[i].k, "thompson_fogler", "coincident");
-    const double series = scRatio(t[i].phi, t[i].k, "thompson_fogler_series", "coincident");
+    const double tf = scRatio(t[i].phi, t[i].k, "thompson_fogler", "coincident", 1.0);
+    const double series = scRatio(t[i].phi, t[i].k, "thompson_fogler_series", "coincident", 1.0);
     const double r = std::cbrt(3.0 * t[i].phi / (4.0 * std::numbers::pi)); // sphere radius / spacing
     const double af = 1.0 - std::numbers::pi * r * r;
     double quad = 0.0;
@@ -177,6 +186,7 @@ TEST(PnmValidation, SeriesLawAgainstZickHomsyAndKozenyCarman) {
       for (const char* law : {"thompson_fogler", "thompson_fogler_series"}) {
         dempnm::PnmOptions o;
         o.conductance = law;
+        o.shapeFactor = 1.0;
         k[j++] = dempnm::computePermeability(p, o).permeability_m2 / (4.0 * a * a);
       }
       std::printf("%s phi=%.2f k/d^2 TF %.6f series %.6f (x%.3f)\n",
@@ -194,6 +204,7 @@ TEST(PnmValidation, SeriesLawAgainstZickHomsyAndKozenyCarman) {
     for (const char* law : {"thompson_fogler", "thompson_fogler_series"}) {
       dempnm::PnmOptions o;
       o.conductance = law;
+      o.shapeFactor = 1.0;
       const auto r = dempnm::computePermeability(p, o);
       k[j++] = r.permeability_m2 / reference::kozeny_carman::permeability(d, r.porosity);
     }
@@ -273,6 +284,7 @@ TEST(PnmValidation, ShapeFactorFittedOnTheLbmCalibrationSet) {
       p.viscosity = 1e-3;
       dempnm::PnmOptions o;
       o.conductance = law.name;
+      o.shapeFactor = 1.0; // the fit is of k_pnm(C_s = 1) / k_LBM
       const double ratio = dempnm::computePermeability(p, o).permeability_m2 / ref::extrapolated(f);
       if (f.calibration) {
         logSum += std::log(ratio);
@@ -293,16 +305,18 @@ TEST(PnmValidation, ShapeFactorFittedOnTheLbmCalibrationSet) {
                 "%.1f %% at C_s = 1, %.1f %% at the fitted C_s\n",
                 law.name, cs, law.stored, nCal, 100.0 * before, 100.0 * after);
     EXPECT_NEAR(cs / law.stored, 1.0, 1e-3) << law.name << ": rerun tools/calibrate-shape-factor.sh";
+    EXPECT_EQ(dempnm::conductanceLaw(law.name).calibratedShapeFactor, law.stored)
+        << law.name << ": the law's default C_s (dempnm/Conductance.cpp) is not the stored fit";
   }
   const auto& t = reference::zick_homsy::kSimpleCubic;
   for (double phi : {0.216, 0.343, 0.45}) {
     const auto* row =
         std::find_if(t.begin(), t.end(), [&](const auto& r) { return std::abs(r.phi - phi) < 1e-3; });
     ASSERT_NE(row, t.end()) << phi;
-    const double tf = scRatio(phi, row->k, "thompson_fogler", "coincident") * ref::kShapeFactorThompsonFogler;
-    const double series =
-        scRatio(phi, row->k, "thompson_fogler_series", "coincident") * ref::kShapeFactorThompsonFoglerSeries;
-    std::printf("SC phi=%.3f with the fitted C_s: TF K/K_ZH %.4f, series %.4f\n", phi, tf, series);
+    // The default options: each law's fitted C_s (the calibrated default).
+    const double tf = scRatio(phi, row->k, "thompson_fogler", "coincident");
+    const double series = scRatio(phi, row->k, "thompson_fogler_series", "coincident");
+    std::printf("SC phi=%.3f with the fitted (default) C_s: TF K/K_ZH %.4f, series %.4f\n", phi, tf, series);
     EXPECT_LT(std::abs(tf - 1.0), 0.20) << "phi " << phi;
   }
 }
