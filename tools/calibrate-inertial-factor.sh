@@ -6,7 +6,8 @@
 # Beetstra, van der Hoef & Kuipers 2007 at Re_p 100 and 300, in air (mu 1.8e-5 Pa s, rho 1.2).
 # At a fixed superficial velocity dP = a U + C_I b U^2, so per run C_I = (F_BVK - F_0) / (F_1 - F_0)
 # with F_0 the normalised drag without and F_1 with the inertial term (C_I = 1); C_I = their mean.
-# Also prints F_0 / F_BVK at Re_p 1 (the viscous law alone).
+# Also prints F_0 / F_BVK at Re_p 1 (the viscous law alone). Each law runs at its default shape factor
+# C_s (dempnm/Conductance.hpp: the fit against the LBM); the C_I it gives holds at that C_s only.
 #   tools/calibrate-inertial-factor.sh [BUILD_DIR=build/release] [OUT_DIR=calibrate-inertial]
 set -euo pipefail
 build=${1:-build/release}

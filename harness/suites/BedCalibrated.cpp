@@ -12,10 +12,12 @@
 namespace harness::bed {
 
 const std::vector<CalibratedLaw>& calibratedLaws() {
-  // C_I fitted on the calibration set (BedCalibrated.hpp; docs/pnm.md 'Inertial factor'):
-  // thompson_fogler 0.409 / 0.428, 0.371 / 0.413, 0.293 / 0.368 (eps 0.40, 0.45, 0.50 at Re_p 100 /
-  // 300) -> 0.380; thompson_fogler_series 0.603 / 0.494, 0.561 / 0.478, 0.478 / 0.432 -> 0.508.
-  static const std::vector<CalibratedLaw> laws{{"thompson_fogler", 0.380}, {"thompson_fogler_series", 0.508}};
+  // C_I fitted on the calibration set (BedCalibrated.hpp; docs/pnm.md 'Inertial factor') at each
+  // law's default shape factor (0.7007 / 1.1769, dempnm/Conductance.hpp): thompson_fogler 0.546 /
+  // 0.474, 0.516 / 0.462, 0.443 / 0.420 (eps 0.40, 0.45, 0.50 at Re_p 100 / 300) -> 0.477;
+  // thompson_fogler_series 0.555 / 0.478, 0.508 / 0.460, 0.421 / 0.412 -> 0.472. (At C_s = 1 they were
+  // 0.380 and 0.508.)
+  static const std::vector<CalibratedLaw> laws{{"thompson_fogler", 0.477}, {"thompson_fogler_series", 0.472}};
   return laws;
 }
 

@@ -217,9 +217,9 @@ TEST(PnmValidation, SeriesLawAgainstZickHomsyAndKozenyCarman) {
 // 'Inertial factor'): the random periodic packing eps 0.45 seed 11 (500 spheres, the script's
 // `porebench_packing random 500 0.45 11 periodic`) at Re_p 100 in air with thompson_fogler_series.
 // The normalised drag is proportional to dP / U at a fixed U, so C_I = (F_BVK - F_0) / (F_1 - F_0)
-// with F_0 the viscous and F_1 the paper_eq5 network. Pinned (+-1 %) to the 0.561 the calibration
-// measured: the bed suite's C_I (harness/suites/BedCalibrated.cpp) is the mean of six such rows,
-// and goes stale if this moves.
+// with F_0 the viscous and F_1 the paper_eq5 network. Pinned (+-1 %) to the 0.508 the calibration
+// measured at the law's default C_s (1.1769; it was 0.561 at C_s = 1): the bed suite's C_I
+// (harness/suites/BedCalibrated.cpp) is the mean of six such rows, and goes stale if this moves.
 TEST(PnmValidation, InertialFactorCalibrationRowReproduces) {
   const double r = 0.5e-3, spread = 0.2, eps = 0.45;
   const double side =
@@ -252,7 +252,7 @@ TEST(PnmValidation, InertialFactorCalibrationRowReproduces) {
   const double bvk = reference::beetstra::dragF(phi, re);
   const double ci = (bvk - f0) / (f1 - f0);
   std::printf("eps 0.45 seed 11, Re_p 100, series: F_0 %.3f F_1 %.3f BVK %.3f C_I %.4f\n", f0, f1, bvk, ci);
-  EXPECT_NEAR(ci / 0.561, 1.0, 0.01);
+  EXPECT_NEAR(ci / 0.508, 1.0, 0.01);
 }
 
 // The throat shape factor C_s fitted against the converged LBM (reference/lbm_shape_factor: 30-sphere
