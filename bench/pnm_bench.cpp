@@ -72,10 +72,12 @@ void rebuild(benchmark::State& state, bool periodic, const char* merge = "coinci
   state.counters["k_over_d2"] = k / (1e-3 * 1e-3);
 }
 
-void resolve(benchmark::State& state, bool periodic, const char* pressureSolve = "double") {
+void resolve(benchmark::State& state, bool periodic, const char* pressureSolve = "double",
+             double tolerance = 1e-10) {
   const auto& p = benchProblem(static_cast<int>(state.range(0)), periodic);
   dempnm::PnmOptions options;
   options.pressureSolve = pressureSolve;
+  options.pressureSolveTolerance = tolerance;
   dempnm::FlowNetwork net(p, options);
   double dp = 1.0, processCpu = 0.0;
   for (auto _ : state) {
@@ -89,6 +91,7 @@ void resolve(benchmark::State& state, bool periodic, const char* pressureSolve =
   state.counters["process_cpu_s"] = processCpu / static_cast<double>(state.iterations());
   state.counters["k_over_d2"] = net.permeability() / (1e-3 * 1e-3);
   state.counters["solve_residual"] = net.solveResidual();
+  state.counters["refinements"] = net.solveRefinements();
 }
 
 void BM_PnmRebuild(benchmark::State& state) {
@@ -109,6 +112,10 @@ void BM_PnmResolveFloat(benchmark::State& state) {
 void BM_PnmResolveFloatPeriodic(benchmark::State& state) {
   resolve(state, true, "float_refined");
 }
+// float_refined to a relative residual of 1e-6 (for the cost of the refinement step).
+void BM_PnmResolveFloatLoose(benchmark::State& state) {
+  resolve(state, false, "float_refined", 1e-6);
+}
 void BM_PnmRebuildPeriodic(benchmark::State& state) {
   rebuild(state, true);
 }
@@ -120,6 +127,7 @@ BENCHMARK(BM_PnmRebuild)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMil
 BENCHMARK(BM_PnmRebuildUnmerged)->Arg(1000)->Arg(8000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmResolve)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmResolveFloat)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PnmResolveFloatLoose)->Arg(8000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmResolveFloatPeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmRebuildPeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PnmResolvePeriodic)->Arg(1000)->Arg(8000)->Arg(64000)->Unit(benchmark::kMillisecond);

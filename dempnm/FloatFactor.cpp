@@ -1,7 +1,8 @@
 // FloatFactor.cpp: the float copy of a supernodal factor and its triangular solves (FloatFactor.hpp).
-// Per supernode, the forward solve is a dense lower-triangular solve of the diagonal block and a
-// column-major update of the rows below, scattered through the row indices; the back solve gathers
-// those rows and takes one dot product per column (both loops run along contiguous columns).
+// Per supernode, the supernode's rows (its own columns, then the rows below) are copied into a dense
+// vector; the forward solve runs one axpy down each column (the block is contiguous, column-major)
+// and scatters the rows below back, the back solve gathers them and takes one dot product per
+// column. The inverse diagonal is kept apart, so no division waits on a column's first load.
 #include "dempnm/FloatFactor.hpp"
 
 #include <cholmod.h>
@@ -34,102 +35,77 @@ void FloatFactor::assign(const cholmod_factor& f) {
   for (std::size_t k = 0; k < ns; ++k)
     maxRows = std::max(maxRows, pi[k + 1] - pi[k]);
   work_.assign(static_cast<std::size_t>(maxRows), 0.0f);
+  inverseDiagonal_.resize(static_cast<std::size_t>(n_));
+  for (std::size_t k = 0; k < ns; ++k) {
+    const int nsrow = pi[k + 1] - pi[k];
+    for (int j = 0; j < super[k + 1] - super[k]; ++j)
+      inverseDiagonal_[super[k] + j] = static_cast<float>(1.0 / x[px[k] + static_cast<long>(j) * nsrow + j]);
+  }
 }
 
 namespace {
 
+// sum a[i] b[i] as four contiguous quarters with their own sums, so that the multiply-adds of one
+// quarter do not wait on the previous one (the dot products of the back solve are short).
 float dot(const float* a, const float* b, int n) {
-  float sum = 0.0f;
-#pragma omp simd reduction(+ : sum)
-  for (int i = 0; i < n; ++i)
-    sum += a[i] * b[i];
-  return sum;
+  const int q = n / 4;
+  float s0 = 0.0f, s1 = 0.0f, s2 = 0.0f, s3 = 0.0f;
+#pragma omp simd reduction(+ : s0, s1, s2, s3)
+  for (int i = 0; i < q; ++i) {
+    s0 += a[i] * b[i];
+    s1 += a[i + q] * b[i + q];
+    s2 += a[i + 2 * q] * b[i + 2 * q];
+    s3 += a[i + 3 * q] * b[i + 3 * q];
+  }
+  for (int i = 4 * q; i < n; ++i)
+    s0 += a[i] * b[i];
+  return (s0 + s1) + (s2 + s3);
 }
 
 } // namespace
 
 void FloatFactor::solve(const double* b, double* x) {
   float* y = y_.data();
-  float* w = work_.data();
+  float* t = work_.data(); // the supernode's rows: its own columns, then the rows below
   const float* values = values_.data();
   const int* rows = s_.data();
   for (int k = 0; k < n_; ++k)
     y[k] = static_cast<float>(b[perm_[k]]);
   const int ns = static_cast<int>(super_.size()) - 1;
-  // Forward: L y = b. The diagonal block first, then the rows below, four columns per pass over w.
+  // Forward: L y = b, one pass down each column of the supernode (the block is contiguous).
   for (int k = 0; k < ns; ++k) {
     const int k1 = super_[k], nscol = super_[k + 1] - k1;
     const int nsrow = pi_[k + 1] - pi_[k];
-    const int below = nsrow - nscol;
     const float* l = values + px_[k];
-    const int* r = rows + pi_[k] + nscol;
-    float* yk = y + k1;
+    const int* r = rows + pi_[k];
+    std::copy(y + k1, y + k1 + nscol, t);
+    std::fill(t + nscol, t + nsrow, 0.0f);
     for (int j = 0; j < nscol; ++j) {
       const float* col = l + static_cast<long>(j) * nsrow;
-      const float yj = yk[j] / col[j];
-      yk[j] = yj;
+      const float tj = t[j] * inverseDiagonal_[k1 + j];
+      t[j] = tj;
 #pragma omp simd
-      for (int i = j + 1; i < nscol; ++i)
-        yk[i] -= col[i] * yj;
+      for (int i = j + 1; i < nsrow; ++i)
+        t[i] -= col[i] * tj;
     }
-    if (below == 0)
-      continue;
-    std::fill(w, w + below, 0.0f);
-    int j = 0;
-    for (; j + 4 <= nscol; j += 4) {
-      const float* c0 = l + static_cast<long>(j) * nsrow + nscol;
-      const float *c1 = c0 + nsrow, *c2 = c1 + nsrow, *c3 = c2 + nsrow;
-      const float y0 = yk[j], y1 = yk[j + 1], y2 = yk[j + 2], y3 = yk[j + 3];
-#pragma omp simd
-      for (int i = 0; i < below; ++i)
-        w[i] += c0[i] * y0 + c1[i] * y1 + c2[i] * y2 + c3[i] * y3;
-    }
-    for (; j < nscol; ++j) {
-      const float* c0 = l + static_cast<long>(j) * nsrow + nscol;
-      const float y0 = yk[j];
-#pragma omp simd
-      for (int i = 0; i < below; ++i)
-        w[i] += c0[i] * y0;
-    }
-    for (int i = 0; i < below; ++i)
-      y[r[i]] -= w[i];
+    std::copy(t, t + nscol, y + k1);
+    for (int i = nscol; i < nsrow; ++i)
+      y[r[i]] += t[i];
   }
-  // Back: L^T x = y. The rows below first (they hold later supernodes' final values), then the
-  // diagonal block's transposed triangle from its last column.
+  // Back: L^T x = y, from the last column of the last supernode.
   for (int k = ns - 1; k >= 0; --k) {
     const int k1 = super_[k], nscol = super_[k + 1] - k1;
     const int nsrow = pi_[k + 1] - pi_[k];
-    const int below = nsrow - nscol;
     const float* l = values + px_[k];
-    const int* r = rows + pi_[k] + nscol;
-    float* yk = y + k1;
-    if (below > 0) {
-      for (int i = 0; i < below; ++i)
-        w[i] = y[r[i]];
-      int j = 0;
-      for (; j + 4 <= nscol; j += 4) {
-        const float* c0 = l + static_cast<long>(j) * nsrow + nscol;
-        const float *c1 = c0 + nsrow, *c2 = c1 + nsrow, *c3 = c2 + nsrow;
-        float s0 = 0.0f, s1 = 0.0f, s2 = 0.0f, s3 = 0.0f;
-#pragma omp simd reduction(+ : s0, s1, s2, s3)
-        for (int i = 0; i < below; ++i) {
-          s0 += c0[i] * w[i];
-          s1 += c1[i] * w[i];
-          s2 += c2[i] * w[i];
-          s3 += c3[i] * w[i];
-        }
-        yk[j] -= s0;
-        yk[j + 1] -= s1;
-        yk[j + 2] -= s2;
-        yk[j + 3] -= s3;
-      }
-      for (; j < nscol; ++j)
-        yk[j] -= dot(l + static_cast<long>(j) * nsrow + nscol, w, below);
-    }
+    const int* r = rows + pi_[k];
+    std::copy(y + k1, y + k1 + nscol, t);
+    for (int i = nscol; i < nsrow; ++i)
+      t[i] = y[r[i]];
     for (int j = nscol - 1; j >= 0; --j) {
       const float* col = l + static_cast<long>(j) * nsrow;
-      yk[j] = (yk[j] - dot(col + j + 1, yk + j + 1, nscol - j - 1)) / col[j];
+      t[j] = (t[j] - dot(col + j + 1, t + j + 1, nsrow - j - 1)) * inverseDiagonal_[k1 + j];
     }
+    std::copy(t, t + nscol, y + k1);
   }
   for (int k = 0; k < n_; ++k)
     x[perm_[k]] = static_cast<double>(y[k]);

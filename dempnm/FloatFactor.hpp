@@ -36,7 +36,7 @@ private:
   int n_ = 0;
   std::vector<int> super_, pi_, s_, perm_;
   std::vector<long> px_;
-  std::vector<float> values_;
+  std::vector<float> values_, inverseDiagonal_;
   std::vector<float> y_, work_;
 };
 

@@ -31,10 +31,6 @@ inline double throatTangent(double dp, double invG, double b) {
   return 1.0 / std::sqrt(invG * invG + 4.0 * b * std::abs(dp));
 }
 
-// float_refined: above this relative residual the double factor solves again (PressureSolver::
-// solveMixed). The double solve reaches about 1e-15 (docs/pnm.md, 'Fourth session').
-constexpr double kFloatSolveTolerance = 1e-10;
-
 PoreMergeOptions mergeOptions(const PnmOptions& o) {
   return {.mode = o.poreMerge, .tolerance = o.mergeTolerance, .overlap = o.mergeOverlap};
 }
@@ -62,6 +58,8 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
     throw std::invalid_argument("pnm: pressure_solve must be \"double\" or \"float_refined\", got \"" +
                                 options.pressureSolve + "\"");
   floatSolve_ = options.pressureSolve == "float_refined";
+  if (!(options.pressureSolveTolerance > 0.0))
+    throw std::invalid_argument("pnm: pressure_solve_tolerance must be > 0");
   if (!(options.inertialFactor >= 0.0))
     throw std::invalid_argument("pnm: the inertial factor must be >= 0");
 
@@ -338,9 +336,11 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
   }
   if (!viscousFactorized_)
     factorizeViscous();
-  if (floatSolve_)
-    solveResidual_ = solver_.solveMixed(rhs, x, kFloatSolveTolerance);
-  else
+  if (floatSolve_) {
+    const PressureSolver::MixedSolve m = solver_.solveMixed(rhs, x, options_.pressureSolveTolerance);
+    solveResidual_ = m.residual;
+    solveRefinements_ = m.refinements;
+  } else
     solver_.solve(rhs, x);
   for (std::size_t u = 0; u < nu; ++u)
     poreP_[freeIndex_[u]] = x[u];

@@ -54,6 +54,7 @@ public:
   double massResidualRelative() const { return massResidual_; } // max_i |sum_j q_ij + dV/dt| / |Q|
   // float_refined: ||b - A x||_inf / ||b||_inf of the last viscous pressure solve; 0 with "double".
   double solveResidual() const { return solveResidual_; }
+  int solveRefinements() const { return solveRefinements_; } // refinement steps of the last solve
   int nonlinearIterations() const { return newtonIterations_; }
   double forceBalanceRelativeError() const; // |sum F - dP A e_axis| / (dP A)
   const std::vector<dem::Vec3>& particleForces() const { return particleForce_; }
@@ -108,7 +109,8 @@ private:
   std::vector<int> isolatedComponent_; // pore -> component id for isolated pores
   PressureSolver solver_;
   bool viscousFactorized_ = false;
-  bool floatSolve_ = false;    // PnmOptions::pressureSolve == "float_refined"
+  bool floatSolve_ = false; // PnmOptions::pressureSolve == "float_refined"
+  int solveRefinements_ = 0;
   double solveResidual_ = 0.0; // ||b - A x|| / ||b|| of the last viscous solve (float_refined)
   double crossSection_ = 0.0, axisLength_ = 0.0, solidVolume_ = 0.0;
   int isolatedPores_ = 0;

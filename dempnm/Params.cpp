@@ -68,9 +68,14 @@ const dem::ParamTable<PnmOptions>& networkParams() {
       {.key = "pressure_solve",
        .field = field<&PnmOptions::pressureSolve>(),
        .choices = {"double", "float_refined"},
-       .doc = "pressure solve: double (CHOLMOD) or float_refined (float copy of the factor, one step of "
-              "iterative refinement in double, double again if the residual is above 1e-10)",
+       .doc = "pressure solve: double (CHOLMOD) or float_refined (float copy of the factor, iterative "
+              "refinement in double to pressure_solve_tolerance, at most 3 steps, else double)",
        .citation = "Moler 1967, J. ACM 14:316 (iterative refinement); dempnm/FloatFactor.hpp"},
+      {.key = "pressure_solve_tolerance",
+       .field = field<&PnmOptions::pressureSolveTolerance>(),
+       .range = ParamRange::positive(),
+       .unit = "-",
+       .doc = "float_refined: relative residual ||b - A x||_inf / ||b||_inf to reach"},
       {.key = "nonlinear_tolerance",
        .field = field<&PnmOptions::nonlinearTolerance>(),
        .range = ParamRange::positive(),

@@ -55,9 +55,10 @@ struct PnmOptions {
   double nonlinearTolerance = 1e-10;
   int maxNonlinearIterations = 50;
   // Pressure solve: "double" (CHOLMOD's triangular solves on the double factor) or "float_refined"
-  // (a float copy of the factor and one step of iterative refinement in double; falls back to the
-  // double factor when the relative residual is above 1e-10; dempnm/FloatFactor.hpp).
+  // (a float copy of the factor, refined in double until ||b - A x||_inf <= pressureSolveTolerance
+  // ||b||_inf, at most 3 steps, else the double factor; dempnm/FloatFactor.hpp).
   std::string pressureSolve = "double";
+  double pressureSolveTolerance = 1e-10;
   // Throat length floor, as a fraction of the mean radius (Chareyre's minPermLength = 0.01).
   double minThroatLengthFactor = 0.01;
   // Radius of the wall spheres as a multiple of the box diagonal (Chareyre 2012 "infinite" spheres).

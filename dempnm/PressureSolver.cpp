@@ -277,11 +277,12 @@ double maxAbs(const double* v, int n) {
 
 } // namespace
 
-double PressureSolver::solveMixed(const std::vector<double>& rhs, std::vector<double>& x, double tolerance) {
+PressureSolver::MixedSolve PressureSolver::solveMixed(const std::vector<double>& rhs, std::vector<double>& x,
+                                                      double tolerance, int maxSteps) {
   Impl& m = *impl_;
   if (!m.l->is_super) {
     solve(rhs, x);
-    return relativeResidual(rhs, x);
+    return {relativeResidual(rhs, x), 0, true};
   }
   if (!m.singleCurrent) {
     m.single.assign(*m.l);
@@ -291,16 +292,24 @@ double PressureSolver::solveMixed(const std::vector<double>& rhs, std::vector<do
   }
   x.resize(n_);
   m.single.solve(rhs.data(), x.data());
-  residualOf(*m.a, rhs.data(), x.data(), m.residual.data(), n_);
-  m.single.solve(m.residual.data(), m.correction.data());
-  for (int i = 0; i < n_; ++i)
-    x[i] += m.correction[i];
-  residualOf(*m.a, rhs.data(), x.data(), m.residual.data(), n_);
   const double b = maxAbs(rhs.data(), n_);
-  const double rel = maxAbs(m.residual.data(), n_) / (b > 0.0 ? b : 1.0);
-  if (!(rel <= tolerance))
+  const double scale = b > 0.0 ? 1.0 / b : 1.0;
+  MixedSolve out;
+  for (;;) {
+    residualOf(*m.a, rhs.data(), x.data(), m.residual.data(), n_);
+    out.residual = maxAbs(m.residual.data(), n_) * scale;
+    if (out.residual <= tolerance || out.refinements >= maxSteps)
+      break;
+    m.single.solve(m.residual.data(), m.correction.data());
+    for (int i = 0; i < n_; ++i)
+      x[i] += m.correction[i];
+    ++out.refinements;
+  }
+  if (!(out.residual <= tolerance)) {
     solve(rhs, x);
-  return rel;
+    out.fellBack = true;
+  }
+  return out;
 }
 
 double PressureSolver::relativeResidual(const std::vector<double>& rhs, const std::vector<double>& x) const {

@@ -30,12 +30,17 @@ public:
   // Throws std::runtime_error if A is not positive definite.
   void factorize(const std::vector<double>& pairWeight, const std::vector<double>& extraDiagonal);
   void solve(const std::vector<double>& rhs, std::vector<double>& x);
-  // Solves with a float copy of the factor and one step of iterative refinement in double
-  // (FloatFactor.hpp): x0 = L_f \ b, x = x0 + L_f \ (b - A x0). If the refined residual
-  // ||b - A x||_inf exceeds `tolerance` x ||b||_inf, solves again with the double factor. The copy
-  // is made on the first call after each factorize(). Returns the relative residual of the refined x
-  // (before any fallback).
-  double solveMixed(const std::vector<double>& rhs, std::vector<double>& x, double tolerance);
+  // Solves with a float copy of the factor and iterative refinement in double (FloatFactor.hpp):
+  // x0 = L_f \ b, then x += L_f \ (b - A x) while the relative residual ||b - A x||_inf / ||b||_inf
+  // is above `tolerance`, at most `maxSteps` times; if it is still above, solves again with the
+  // double factor. The float copy is made on the first call after each factorize().
+  struct MixedSolve {
+    double residual = 0.0; // relative residual of the float-refined x (before any fallback)
+    int refinements = 0;   // refinement steps taken
+    bool fellBack = false; // the double factor solved it
+  };
+  MixedSolve solveMixed(const std::vector<double>& rhs, std::vector<double>& x, double tolerance,
+                        int maxSteps = 3);
   // ||b - A x||_inf / ||b||_inf of the factorised matrix.
   double relativeResidual(const std::vector<double>& rhs, const std::vector<double>& x) const;
 

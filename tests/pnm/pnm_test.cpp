@@ -100,6 +100,35 @@ std::string factorError(const std::vector<double>& weight, const std::vector<dou
   return "no error";
 }
 
+// pressure_solve = float_refined (dempnm/FloatFactor.hpp): a float copy of the supernodal factor
+// with iterative refinement in double. On a bed large enough for CHOLMOD's supernodal factor, it
+// must take at least one refinement step (so the float path ran), reach the relative residual asked
+// for, and give the double solve's k to 1e-9 at the default 1e-10; with 1e-6 asked, k to 1e-4. (k
+// sums window fluxes g (p_i - p_j), so its relative error is about 100x the relative residual:
+// measured 1.2e-11 at a residual of 2.0e-13, 2.1e-5 at 1.5e-7.)
+TEST(PnmSolver, FloatRefinedSolveReachesItsResidualAndTheDoubleSolvesK) {
+  const auto p = pnmtest::randomBed(0.40, 2000, {true, true, false}, 3);
+  dempnm::PnmOptions o;
+  dempnm::FlowNetwork reference(p, o);
+  reference.solve(100.0);
+  o.pressureSolve = "float_refined";
+  dempnm::FlowNetwork mixed(p, o);
+  mixed.solve(100.0);
+  EXPECT_GE(mixed.solveRefinements(), 1);
+  EXPECT_LE(mixed.solveResidual(), 1e-10);
+  EXPECT_NEAR(mixed.permeability() / reference.permeability(), 1.0, 1e-9);
+  o.pressureSolveTolerance = 1e-6;
+  dempnm::FlowNetwork loose(p, o);
+  loose.solve(100.0);
+  EXPECT_LE(loose.solveResidual(), 1e-6);
+  EXPECT_NEAR(loose.permeability() / reference.permeability(), 1.0, 1e-4);
+  std::printf("float_refined: residual %.3g after %d step(s); at 1e-6: %.3g after %d, k off by %.3g\n",
+              mixed.solveResidual(), mixed.solveRefinements(), loose.solveResidual(),
+              loose.solveRefinements(), loose.permeability() / reference.permeability() - 1.0);
+  o.pressureSolve = "single";
+  EXPECT_THROW(dempnm::FlowNetwork(p, o), std::invalid_argument);
+}
+
 TEST(PnmSolver, ANonPositiveDefiniteMatrixIsRefusedNamingItsCause) {
   EXPECT_EQ(factorError({1.0, 1.0}, {1.0, 0.0, 1.0, 0.0}), "no error");
   const std::string floating = factorError({1.0, 1.0}, {1.0, 0.0, 0.0, 0.0});
