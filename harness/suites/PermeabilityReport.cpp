@@ -57,10 +57,11 @@ void describe(std::ostringstream& md, const Plan& plan, bool quick) {
      << ". Reference: Zick & Homsy 1982 Table 2 (exact Stokes solution), k/d^2 = 1/(18 phi K). "
      << fmt::format("Pass: LBM (Bouzidi) at >= {:g} cells/d within {:g} % of Z&H. ", kPassResolution,
                     100 * kLbmTolerance)
-     << fmt::format("Pass: PNM `thompson_fogler` (merged pores, its default C_s fitted against the LBM on "
-                    "random packings, no SC array in the fit) within {:g} % of Z&H at phi {:g}-{:g} (issue "
-                    "11's target). ",
-                    100 * kPnmScTolerance, kPnmScPhiMin, kPnmScPhiMax)
+     << fmt::format(
+            "Pass: PNM `thompson_fogler` (merged pores, its default C_s fitted against the LBM on "
+            "random packings, no SC array in the fit) within {:g} % of Z&H's drag coefficient K ~ 1/k "
+            "(`drag_rel_error`; the k error is `rel_error`) at phi {:g}-{:g} (issue 11's target). ",
+            100 * kPnmScTolerance, kPnmScPhiMin, kPnmScPhiMax)
      << "Coarser LBM, Ladd bounce-back and the other PNM laws are informational.\n"
      << "- **FCC** unit cells (four spheres) at phi = " << fmt::format("{}", fmt::join(plan.fccPhi, ", "))
      << ". The Z&H FCC column is not available (physics.md 3.2): the reference is the finest LBM of the "
@@ -124,10 +125,13 @@ void addCases(const PackingResult& pr, SuiteResult& out) {
         c.pass = std::abs(c.metrics["rel_error"]) <= kLbmTolerance;
       }
       const double phi = pr.packing.solidFraction;
+      // Z&H tabulate the drag coefficient K ~ 1 / k, and issue 11 states the SC error as K_PNM / K_ZH,
+      // so the PNM target is judged on K (drag_rel_error); the k error is beside it.
+      c.metrics["drag_rel_error"] = zh / e.run.k_over_d2 - 1.0;
       if (e.method.fluid == "pnm" && e.method.conductance == "thompson_fogler" &&
           e.method.poreMerge == "coincident" && phi >= kPnmScPhiMin - 1e-9 && phi <= kPnmScPhiMax + 1e-9) {
         c.tolerance = kPnmScTolerance;
-        c.pass = std::abs(c.metrics["rel_error"]) <= kPnmScTolerance;
+        c.pass = std::abs(c.metrics["drag_rel_error"]) <= kPnmScTolerance;
       }
     } else if (finest && &e == finest) {
       c.reference = ReferenceValue{kc, kozenyCarmanSource()};

@@ -21,7 +21,8 @@ constexpr double kLbmTolerance = 0.03;          // SC, Bouzidi, >= 24 cells/d vs
 constexpr double kConvergenceTolerance = 0.05;  // finest vs second-finest LBM
 constexpr double kKozenyCarmanTolerance = 0.25; // random packs, finest LBM vs KC
 constexpr double kPassResolution = 24.0;
-// SC, PNM thompson_fogler (merged pores, default C_s) vs Z&H at phi 0.216-0.45: issue 11's target.
+// SC, PNM thompson_fogler (merged pores, default C_s) vs Z&H at phi 0.216-0.45, on the drag
+// coefficient K = K_ZH (Z&H's tabulated quantity, as issue 11 states it): issue 11's target.
 // The network is not exact; its C_s was fitted on random packings against the LBM (no SC array in
 // the fit), so this is a held-out judgement of the law.
 constexpr double kPnmScTolerance = 0.20;

@@ -7,7 +7,8 @@
 //   table to 3-4 digits). LBM (TRT, Bouzidi) at >= 24 cells/d: tolerance 3 % (the issue's target;
 //   physics.md 5.6 quotes 0.5-2 % for interpolated bounce-back + TRT at 10-40 lu, the largest
 //   errors at high phi). PNM thompson_fogler (merged pores, default C_s) at phi 0.216-0.45:
-//   tolerance 20 % (issue 11's target; its C_s was fitted on random packings, so SC is held out).
+//   tolerance 20 % on Z&H's drag coefficient K ~ 1/k (issue 11's target, stated as K_PNM / K_ZH;
+//   its C_s was fitted on random packings, so SC is held out).
 //   Coarser LBM, Ladd LBM and the other PNM laws are informational (error reported).
 // - FCC unit cells. No exact reference is available (Z&H's FCC column is [NOT FOUND],
 //   physics.md 3.2): the reference is the finest LBM of the same cell, whose self-convergence
