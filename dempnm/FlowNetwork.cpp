@@ -52,8 +52,14 @@ FlowNetwork::FlowNetwork(const dem::PermeabilityProblem& problem, const PnmOptio
   inertialLaw_ = &inertialLaw(options.inertialLaw);
   if (options.walls != "slip" && options.walls != "no-slip")
     throw std::invalid_argument("pnm: walls must be \"slip\" or \"no-slip\", got \"" + options.walls + "\"");
-  if (!(options.shapeFactor > 0.0))
+  if (options.shapeFactor && !(*options.shapeFactor > 0.0))
     throw std::invalid_argument("pnm: the throat shape factor must be > 0");
+  if (options.pressureSolve != "double" && options.pressureSolve != "float_refined")
+    throw std::invalid_argument("pnm: pressure_solve must be \"double\" or \"float_refined\", got \"" +
+                                options.pressureSolve + "\"");
+  floatSolve_ = options.pressureSolve == "float_refined";
+  if (!(options.pressureSolveTolerance > 0.0))
+    throw std::invalid_argument("pnm: pressure_solve_tolerance must be > 0");
   if (!(options.inertialFactor >= 0.0))
     throw std::invalid_argument("pnm: the inertial factor must be >= 0");
 
@@ -101,7 +107,8 @@ void FlowNetwork::addSeconds(const std::string& name, const dem::Stopwatch& stop
 }
 
 void FlowNetwork::refreshLaws() {
-  laws_ = throatLaws(merged_.windowGeometry, *law_, {problem_.viscosity, options_.shapeFactor});
+  laws_ = throatLaws(merged_.windowGeometry, *law_,
+                     {problem_.viscosity, shapeFactorOf(*law_, options_.shapeFactor)});
   // The facet and window areas that share a window's flux among its facets, laid out per facet
   // so that expandToCells streams them (re-solve cost; same operands, so the same bits).
   invConductance_.resize(laws_.size());
@@ -329,7 +336,12 @@ void FlowNetwork::solve(double pressureDrop, std::span<const double> poreVolumeR
   }
   if (!viscousFactorized_)
     factorizeViscous();
-  solver_.solve(rhs, x);
+  if (floatSolve_) {
+    const PressureSolver::MixedSolve m = solver_.solveMixed(rhs, x, options_.pressureSolveTolerance);
+    solveResidual_ = m.residual;
+    solveRefinements_ = m.refinements;
+  } else
+    solver_.solve(rhs, x);
   for (std::size_t u = 0; u < nu; ++u)
     poreP_[freeIndex_[u]] = x[u];
 
