@@ -6,14 +6,14 @@
 // dynamics, beside the coupled cell's metrics. Only the PNM runs here (about a second per case); the
 // LBM figures are the stored ones, so no 24 cells/d run is repeated.
 //
-// Laws: the PNM as the drag suite runs it (thompson_fogler, paper_eq5 inertial term, C_I = 1), and the
-// calibrated series law of issue 11 (thompson_fogler_series, C_I = 0.508; harness/suites/
-// BedCalibrated.hpp). C_I was fitted on three other packings (500 spheres, radii +-20 %) at Re_p 100
-// and 300 against BVK; these 20-sphere arrays are not in that set, and at Re <= 10 the inertial term
-// is a small part of the drag, so this is a held-out judgement of the viscous law.
-// Noise floor: the LBM's convergence error |F_24 / F_inf - 1| and the PNM's seed spread (the same
-// law on a second packing of the same phi, seed 1), the larger; a PNM-LBM difference within it is
-// marked not distinguishable.
+// Laws: the PNM as the drag suite runs it (thompson_fogler at its calibrated shape factor, paper_eq5
+// inertial term, C_I = 1), and the calibrated series law of issue 11 (thompson_fogler_series at its
+// calibrated shape factor, C_I from harness/suites/BedCalibrated.hpp). C_I was fitted on three other packings
+// (500 spheres, radii +-20 %) at Re_p 100 and 300 against BVK; these 20-sphere arrays are not in that set,
+// and at Re <= 10 the inertial term is a small part of the drag, so this is a held-out judgement of the
+// viscous law. Noise floor: the LBM's convergence error |F_24 / F_inf - 1| and the PNM's seed spread (the
+// same law on a second packing of the same phi, seed 1), the larger; a PNM-LBM difference within it is marked
+// not distinguishable.
 #include "harness/Drag.hpp"
 #include "harness/comparison/FixedBed.hpp"
 #include "harness/suites/BedCalibrated.hpp"

@@ -181,8 +181,9 @@ TEST(PnmLaws, WalledColumnAgainstKozenyCarmanWithTheMehtaHawleyWallFactor) {
       const double ratio = res.permeability_m2 / kRef;
       std::printf("walled column eps=%.4f D/d=%.2f M=%.4f %s %s k/k_KC,MH=%.4f (k/k_KC=%.4f)\n", res.porosity,
                   side / d, m, law, walls, ratio, ratio / (m * m));
-      if (std::string(law) == "thompson_fogler")
+      if (std::string(law) == "thompson_fogler") {
         EXPECT_NEAR(ratio, 1.0, 0.4) << walls;
+      }
     }
 }
 
